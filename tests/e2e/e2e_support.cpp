@@ -11,19 +11,32 @@ namespace sg::e2e {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A grader with the test cache; a spec that does not load ends the binary,
+// since every test using it would fail for the same reason.
+std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec) {
+  auto sheet = load_sheet(spec);
+  if (!sheet) {
+    std::fprintf(stderr, "%s", sheet.diagnostics().to_string().c_str());
+    std::abort();
+  }
+  GraderOptions options;
+  options.include_hidden = true;
+  options.flip_threads = 2;
+  options.cache_dir = SHADERGRADE_TEST_CACHE;
+  return std::make_unique<Grader>(std::move(sheet.value()), options);
+}
+
+}  // namespace
+
 Grader& sheet1_grader() {
-  static std::unique_ptr<Grader> grader = [] {
-    auto sheet = load_sheet(sheet1_dir());
-    if (!sheet) {
-      std::fprintf(stderr, "%s", sheet.diagnostics().to_string().c_str());
-      std::abort();
-    }
-    GraderOptions options;
-    options.include_hidden = true;
-    options.flip_threads = 2;
-    options.cache_dir = SHADERGRADE_TEST_CACHE;
-    return std::make_unique<Grader>(std::move(sheet.value()), options);
-  }();
+  static std::unique_ptr<Grader> grader = make_grader(sheet1_dir());
+  return *grader;
+}
+
+Grader& grading1_grader() {
+  static std::unique_ptr<Grader> grader = make_grader(grading1_file());
   return *grader;
 }
 

@@ -15,9 +15,14 @@ inline std::filesystem::path source_dir() { return SHADERGRADE_SOURCE_DIR; }
 inline std::filesystem::path sheet1_dir() { return source_dir() / "exercises/sheet1"; }
 inline std::filesystem::path reference1_dir() { return source_dir() / "reference/sheet1"; }
 
+inline std::filesystem::path grading1_file() { return source_dir() / "grading/sheet1.toml"; }
+
 // The Sheet 1 grader shared by every test in the binary (a GL context costs
-// about 50 ms, the reference renders more).
+// about 50 ms, the reference renders more): public scenes only.
 Grader& sheet1_grader();
+
+// The same on the tutors' grading file: public and hidden scenes.
+Grader& grading1_grader();
 
 // A fresh temporary folder, removed with the object.
 class TempDir {

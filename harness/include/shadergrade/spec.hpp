@@ -100,6 +100,9 @@ struct TaskSpec {
 struct SheetSpec {
   std::filesystem::path file;  // the spec file as given
   std::filesystem::path dir;   // its folder; relative paths resolve here
+  // The grading file this spec was loaded from (then the same as `file`);
+  // empty for a public sheet. Its hidden scenes are what no student has seen.
+  std::filesystem::path grading_file;
   std::string id;
   std::string title;
   std::string version;  // bumped when scenes or tolerances change
@@ -107,6 +110,9 @@ struct SheetSpec {
   std::filesystem::path reference_dir;     // solution shaders (may be absent)
   std::filesystem::path baked_images_dir;  // baked reference images
   std::filesystem::path default_student_dir;
+  // The known-mistakes catalogue (see MistakeSpec); may be absent, and its
+  // shaders may be absent where baked images of them stand in.
+  std::filesystem::path mistakes_file;
   ShaderInterface interface;
   std::vector<TaskSpec> tasks;
   std::vector<SceneSpec> scenes;
@@ -119,6 +125,14 @@ struct SheetSpec {
 // or the spec file itself. Unknown keys, wrong types, missing scenes, missing
 // asset files and duplicate ids are errors with file and line; all of them
 // are reported, not only the first.
+//
+// A file with a [grading] table is a tutor's grading file (grading/<sheet>.toml):
+// an overlay that names a public sheet and adds hidden scenes, written out or
+// drawn from a seed, to its tasks. The result is the public sheet with those
+// scenes appended (SceneSpec::hidden set, their ids added to the tasks'
+// `scenes`), `file` and `grading_file` naming the grading file, and
+// `baked_images_dir` taken from the grading file alone, so that baking the
+// overlay never writes hidden images among the students' baked ones.
 Result<SheetSpec> load_sheet(const std::filesystem::path& path);
 
 // Same, from text already in memory; `display_path` names it in messages and
@@ -145,5 +159,19 @@ struct MistakeSpec {
 // Reads a mistakes catalogue (reference/<sheet>/mistakes/mistakes.toml); each
 // entry's shaders live in <catalogue folder>/<task>/<id>/.
 Result<std::vector<MistakeSpec>> load_mistakes(const std::filesystem::path& file);
+
+// A correct solution written differently from the reference (another space,
+// another formula): it must get full marks on every scene and renderer.
+struct AlternativeSpec {
+  std::string task;
+  std::string id;
+  std::string title;
+  std::filesystem::path dir;  // holds the task's shader files
+  int line = 0;
+};
+
+// Reads a catalogue of correct alternatives ([[alternative]] entries with
+// task, id, title); each entry's shaders live in <catalogue folder>/<task>/<id>/.
+Result<std::vector<AlternativeSpec>> load_alternatives(const std::filesystem::path& file);
 
 }  // namespace sg

@@ -6,176 +6,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 #include <sstream>
-#include <type_traits>
 
 #include "shadergrade/files.hpp"
 #include "shadergrade/text.hpp"
+#include "spec/spec_reader.hpp"
 
 namespace sg {
 
 namespace fs = std::filesystem;
 
+namespace spec_detail {
 namespace {
-
-int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
-
-// Reads one TOML table, remembers which keys were asked for, and reports the
-// rest as unknown (with a suggestion), so a typo never passes silently.
-class TableReader {
- public:
-  TableReader(const toml::table& table, std::string context, const std::string& file,
-              Diagnostics& diagnostics)
-      : table_(table), context_(std::move(context)), file_(file), diagnostics_(diagnostics) {}
-
-  ~TableReader() { finish(); }
-  TableReader(const TableReader&) = delete;
-  TableReader& operator=(const TableReader&) = delete;
-
-  int line() const { return line_of(table_); }
-
-  const toml::node* node(const std::string& key) {
-    known_.push_back(key);
-    return table_.get(key);
-  }
-
-  bool has(const std::string& key) {
-    known_.push_back(key);
-    return table_.contains(key);
-  }
-
-  void string(const std::string& key, std::string& out, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) return missing(key, required, "a string");
-    if (auto v = n->value<std::string>()) {
-      out = *v;
-    } else {
-      wrong_type(*n, key, "a string");
-    }
-  }
-
-  void boolean(const std::string& key, bool& out) {
-    const toml::node* n = node(key);
-    if (!n) return;
-    if (auto v = n->value<bool>()) {
-      out = *v;
-    } else {
-      wrong_type(*n, key, "true or false");
-    }
-  }
-
-  template <class T>
-  void number(const std::string& key, T& out, double min, double max, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) return missing(key, required, "a number");
-    auto v = n->value<double>();
-    if (!v) return wrong_type(*n, key, "a number");
-    if (*v < min || *v > max) {
-      std::ostringstream s;
-      s << "'" << key << "' in " << context_ << " is " << *v << "; it must lie between " << min
-        << " and " << max;
-      diagnostics_.error(file_, line_of(*n), s.str());
-      return;
-    }
-    if constexpr (std::is_integral_v<T>) {
-      if (*v != static_cast<double>(static_cast<long long>(*v))) {
-        return wrong_type(*n, key, "a whole number");
-      }
-    }
-    out = static_cast<T>(*v);
-  }
-
-  void vec3(const std::string& key, glm::vec3& out, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) return missing(key, required, "an array of 3 numbers");
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != 3) return wrong_type(*n, key, "an array of 3 numbers such as [1, 0, 0]");
-    glm::vec3 v;
-    for (int i = 0; i < 3; ++i) {
-      auto c = (*a)[static_cast<std::size_t>(i)].value<double>();
-      if (!c) return wrong_type(*n, key, "an array of 3 numbers such as [1, 0, 0]");
-      v[i] = static_cast<float>(*c);
-    }
-    out = v;
-  }
-
-  // An array of strings.
-  void strings(const std::string& key, std::vector<std::string>& out, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) return missing(key, required, "an array of strings");
-    const toml::array* a = n->as_array();
-    if (!a) return wrong_type(*n, key, "an array of strings");
-    out.clear();
-    for (const auto& e : *a) {
-      auto s = e.value<std::string>();
-      if (!s) return wrong_type(*n, key, "an array of strings");
-      out.push_back(*s);
-    }
-  }
-
-  // A sub-table; null (with an error when present but not a table).
-  const toml::table* table(const std::string& key, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) {
-      missing(key, required, "a table");
-      return nullptr;
-    }
-    if (const toml::table* t = n->as_table()) return t;
-    wrong_type(*n, key, "a table such as { key = value }");
-    return nullptr;
-  }
-
-  const toml::array* array(const std::string& key, bool required = false) {
-    const toml::node* n = node(key);
-    if (!n) {
-      missing(key, required, "an array");
-      return nullptr;
-    }
-    if (const toml::array* a = n->as_array()) return a;
-    wrong_type(*n, key, "an array");
-    return nullptr;
-  }
-
-  const std::string& context() const { return context_; }
-
-  // Reports the keys nobody asked for; runs at most once.
-  void finish() {
-    if (finished_) return;
-    finished_ = true;
-    report_unknown_keys();
-  }
-
- private:
-  void missing(const std::string& key, bool required, const char* what) {
-    if (!required) return;
-    diagnostics_.error(file_, line(), context_ + " needs '" + key + "' (" + what + ")");
-  }
-
-  void wrong_type(const toml::node& n, const std::string& key, const char* what) {
-    diagnostics_.error(file_, line_of(n), "'" + key + "' in " + context_ + " must be " + what);
-  }
-
-  void report_unknown_keys() {
-    for (const auto& [key, value] : table_) {
-      const std::string name(key.str());
-      if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
-      std::string message = "unknown key '" + name + "' in " + context_;
-      if (std::string guess = closest_name(name, known_); !guess.empty()) {
-        message += "; did you mean '" + guess + "'?";
-      } else {
-        message += "; known keys are " + join_names(known_);
-      }
-      int at = static_cast<int>(key.source().begin.line);
-      diagnostics_.error(file_, at > 0 ? at : line_of(value), message);
-    }
-  }
-
-  const toml::table& table_;
-  std::string context_;
-  const std::string& file_;
-  Diagnostics& diagnostics_;
-  std::vector<std::string> known_;
-  bool finished_ = false;
-};
 
 const std::vector<std::string> kGlslTypes = {"float", "int",   "bool",      "vec2",       "vec3",
                                              "vec4",  "mat2",  "mat3",      "mat4",       "ivec2",
@@ -291,6 +132,8 @@ TextureSpec read_texture(const toml::table& t, const std::string& context, bool 
   return tex;
 }
 
+}  // namespace
+
 SceneSpec read_scene(const std::string& id, const toml::table& t, const fs::path& dir,
                      const std::string& file, Diagnostics& diagnostics) {
   SceneSpec s;
@@ -357,6 +200,8 @@ SceneSpec read_scene(const std::string& id, const toml::table& t, const fs::path
   return s;
 }
 
+namespace {
+
 TaskSpec read_task(const toml::table& t, const Tolerance& defaults, const std::string& file,
                    Diagnostics& diagnostics) {
   TaskSpec task;
@@ -378,6 +223,7 @@ TaskSpec read_task(const toml::table& t, const Tolerance& defaults, const std::s
 }
 
 }  // namespace
+}  // namespace spec_detail
 
 std::string MeshSpec::canonical() const {
   std::ostringstream s;
@@ -437,18 +283,12 @@ const SceneSpec* SheetSpec::find_scene(const std::string& scene_id) const {
   return nullptr;
 }
 
-Result<SheetSpec> parse_sheet(const std::string& text, const std::string& display_path,
-                              const fs::path& dir) {
-  Diagnostics diagnostics;
-  toml::table root;
-  try {
-    root = toml::parse(text, display_path);
-  } catch (const toml::parse_error& e) {
-    diagnostics.error(display_path, static_cast<int>(e.source().begin.line),
-                      std::string(e.description()), static_cast<int>(e.source().begin.column));
-    return diagnostics;
-  }
+namespace spec_detail {
+namespace {
 
+Result<SheetSpec> parse_public(const toml::table& root, const std::string& display_path,
+                               const fs::path& dir) {
+  Diagnostics diagnostics;
   SheetSpec sheet;
   sheet.file = display_path;
   sheet.dir = dir;
@@ -460,11 +300,13 @@ Result<SheetSpec> parse_sheet(const std::string& text, const std::string& displa
     r.string("title", sheet.title);
     r.string("version", sheet.version, true);
     r.number("pixels_per_degree", sheet.pixels_per_degree, 1.0, 1000.0);
-    std::string reference, baked, student;
+    std::string reference, baked, student, mistakes;
     r.string("reference", reference);
     r.string("baked_images", baked);
     r.string("student", student);
+    r.string("mistakes", mistakes);
     if (!reference.empty()) sheet.reference_dir = (dir / reference).lexically_normal();
+    if (!mistakes.empty()) sheet.mistakes_file = (dir / mistakes).lexically_normal();
     if (!baked.empty()) sheet.baked_images_dir = (dir / baked).lexically_normal();
     if (!student.empty()) sheet.default_student_dir = (dir / student).lexically_normal();
   }
@@ -528,17 +370,56 @@ Result<SheetSpec> parse_sheet(const std::string& text, const std::string& displa
   return Result<SheetSpec>(std::move(sheet), std::move(diagnostics));
 }
 
-Result<SheetSpec> load_sheet(const fs::path& path) {
-  std::error_code ec;
-  const fs::path file =
-      fs::is_directory(path, ec) || path.extension() != ".toml" ? path / "sheet.toml" : path;
+// A grading file is accepted only where `allow_grading` says so: at the top,
+// never as the public sheet under another grading file.
+Result<SheetSpec> parse_text(const std::string& text, const std::string& display_path,
+                             const fs::path& dir, bool allow_grading) {
+  toml::table root;
+  try {
+    root = toml::parse(text, display_path);
+  } catch (const toml::parse_error& e) {
+    Diagnostics diagnostics;
+    diagnostics.error(display_path, static_cast<int>(e.source().begin.line),
+                      std::string(e.description()), static_cast<int>(e.source().begin.column));
+    return diagnostics;
+  }
+  if (const toml::node* grading = root.get("grading")) {
+    if (allow_grading) return parse_grading(root, display_path, dir);
+    return single_error(display_path, line_of(*grading),
+                        "this is a grading file, not a public sheet; grading files do not stack, "
+                        "so the 'sheet' of a grading file must name a public sheet");
+  }
+  return parse_public(root, display_path, dir);
+}
+
+Result<SheetSpec> load(const fs::path& path, bool allow_grading) {
+  const fs::path file = sheet_file_of(path);
   auto text = read_file(file);
   if (!text) {
+    std::error_code ec;
     return single_error(file.string(), 0,
                         fs::exists(file, ec) ? "cannot read the sheet spec"
                                              : "no sheet spec here (expected a sheet.toml)");
   }
-  return parse_sheet(*text, file.string(), file.parent_path());
+  return parse_text(*text, file.string(), file.parent_path(), allow_grading);
 }
+
+}  // namespace
+
+fs::path sheet_file_of(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec) || path.extension() != ".toml" ? path / "sheet.toml" : path;
+}
+
+Result<SheetSpec> load_public_sheet(const fs::path& path) { return load(path, false); }
+
+}  // namespace spec_detail
+
+Result<SheetSpec> parse_sheet(const std::string& text, const std::string& display_path,
+                              const fs::path& dir) {
+  return spec_detail::parse_text(text, display_path, dir, true);
+}
+
+Result<SheetSpec> load_sheet(const fs::path& path) { return spec_detail::load(path, true); }
 
 }  // namespace sg

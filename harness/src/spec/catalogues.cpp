@@ -1,0 +1,124 @@
+// The two catalogues of shaders that the calibration and the diagnosis use:
+// known mistakes (reference/<sheet>/mistakes/mistakes.toml) and correct
+// alternatives (test data). Both list entries whose shaders live in
+// <catalogue folder>/<task>/<id>/.
+#include <toml++/toml.h>
+
+#include <set>
+
+#include "shadergrade/files.hpp"
+#include "shadergrade/spec.hpp"
+
+namespace sg {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One [[<kind>]] entry: the fields every catalogue has, and the table for
+// the rest.
+struct Entry {
+  std::string task, id, title;
+  fs::path dir;
+  int line = 0;
+  const toml::table* table = nullptr;
+};
+
+// Reads the [[<kind>]] entries of a catalogue, checking what all catalogues
+// share: known keys only, task/id/title present, no duplicates, a shader
+// folder per entry. `required` names further keys an entry must have.
+Result<std::vector<Entry>> read_entries(const fs::path& file, const std::string& kind,
+                                        const std::set<std::string>& keys,
+                                        const std::vector<std::string>& required,
+                                        toml::table& root) {
+  const std::string shown = file.generic_string();
+  auto text = read_file(file);
+  if (!text) return single_error(shown, 0, "cannot read the " + kind + " catalogue");
+  Diagnostics diagnostics;
+  try {
+    root = toml::parse(*text, shown);
+  } catch (const toml::parse_error& e) {
+    diagnostics.error(shown, static_cast<int>(e.source().begin.line), std::string(e.description()));
+    return diagnostics;
+  }
+  const toml::array* list = root[kind].as_array();
+  if (!list) return single_error(shown, 1, "expected [[" + kind + "]] entries");
+
+  std::vector<Entry> out;
+  std::set<std::string> seen;
+  for (const auto& node : *list) {
+    const toml::table* t = node.as_table();
+    const int line = static_cast<int>(node.source().begin.line);
+    if (!t) {
+      diagnostics.error(shown, line, "each [[" + kind + "]] must be a table");
+      continue;
+    }
+    Entry e;
+    e.line = line;
+    e.table = t;
+    e.task = (*t)["task"].value_or(std::string());
+    e.id = (*t)["id"].value_or(std::string());
+    e.title = (*t)["title"].value_or(std::string());
+    for (const auto& [key, value] : *t) {
+      if (!keys.count(std::string(key.str()))) {
+        diagnostics.error(shown, static_cast<int>(key.source().begin.line),
+                          "unknown key '" + std::string(key.str()) + "' in a [[" + kind + "]]");
+      }
+    }
+    bool complete = !e.task.empty() && !e.id.empty() && !e.title.empty();
+    for (const auto& key : required)
+      complete = complete && !(*t)[key].value_or(std::string()).empty();
+    if (!complete) {
+      std::string needed = "'task', 'id', 'title'";
+      for (const auto& key : required) needed += ", '" + key + "'";
+      diagnostics.error(shown, line, "a [[" + kind + "]] needs " + needed);
+      continue;
+    }
+    if (!seen.insert(e.task + "/" + e.id).second) {
+      diagnostics.error(shown, line,
+                        kind + " '" + e.id + "' of task '" + e.task + "' is listed twice");
+    }
+    e.dir = file.parent_path() / e.task / e.id;
+    std::error_code ec;
+    if (!fs::is_directory(e.dir, ec)) {
+      diagnostics.error(shown, line,
+                        kind + " '" + e.id + "' has no shaders in " + e.dir.generic_string());
+    }
+    out.push_back(std::move(e));
+  }
+  if (diagnostics.has_errors()) return diagnostics;
+  return out;
+}
+
+}  // namespace
+
+Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file) {
+  toml::table root;
+  auto entries =
+      read_entries(file, "mistake", {"task", "id", "title", "hint", "hint_de"}, {"hint"}, root);
+  if (!entries) return entries.diagnostics();
+  std::vector<MistakeSpec> out;
+  for (const Entry& e : *entries) {
+    MistakeSpec m;
+    m.task = e.task;
+    m.id = e.id;
+    m.title = e.title;
+    m.hint = (*e.table)["hint"].value_or(std::string());
+    m.hint_de = (*e.table)["hint_de"].value_or(std::string());
+    m.dir = e.dir;
+    m.line = e.line;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+Result<std::vector<AlternativeSpec>> load_alternatives(const fs::path& file) {
+  toml::table root;
+  auto entries = read_entries(file, "alternative", {"task", "id", "title"}, {}, root);
+  if (!entries) return entries.diagnostics();
+  std::vector<AlternativeSpec> out;
+  for (const Entry& e : *entries) out.push_back({e.task, e.id, e.title, e.dir, e.line});
+  return out;
+}
+
+}  // namespace sg
