@@ -56,4 +56,27 @@ struct Comparison {
 Comparison compare_images(const Image& reference, const Image& test, const Tolerance& tolerance,
                           const FlipOptions& flip_options = {});
 
+// The pixels of an image whose display luminance reaches a threshold: their
+// number and centroid. Describes a specular highlight.
+struct BrightRegion {
+  std::int64_t pixels = 0;
+  double x = 0, y = 0;  // centroid; meaningful when pixels > 0
+};
+BrightRegion bright_region(const Image& image, double threshold);
+
+// Largest display luminance (Rec. 709, channels clamped to [0, 1]).
+double max_luminance(const Image& image);
+
+// The highlight of the reference (pixels within 15% of its peak luminance)
+// and the pixels of the test image above the same level, so a report can say
+// "too wide", "too narrow", "missing" or "elsewhere". has_highlight is false
+// when the reference has none: a dim image, or a bright area too large to be
+// a highlight.
+struct HighlightChange {
+  bool has_highlight = false;
+  BrightRegion reference;
+  BrightRegion test;
+};
+HighlightChange compare_highlights(const Image& reference, const Image& test);
+
 }  // namespace sg
