@@ -25,6 +25,8 @@ test:
 	@scripts/setup.sh --test
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	@echo; echo "Calibration margins (full tables in $(BUILD)/calibration/):"
+	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*.txt
 
 bench: build
 	$(BUILD)/bin/check_bench

@@ -16,3 +16,55 @@ if(SHADERGRADE_E2E_TESTS)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS e2e)
 endif()
+
+# Calibration: both catalogues against the tolerances, on every public and
+# hidden scene, across renderer configurations. Bakes made with softpipe
+# and with llvmpipe at 128-bit vectors stand in for a tutor's machine that
+# differs from the student's; the reverse direction renders the student
+# with those configurations against the committed (llvmpipe, 256-bit)
+# baked images. Each report lands in build/calibration/ and `make test`
+# prints its summary, so an eroding margin shows before it fails.
+set(SG_CALIBRATION ${CMAKE_BINARY_DIR}/calibration)
+set(SG_ALTERNATIVES ${PROJECT_SOURCE_DIR}/tests/data/alternatives/sheet1/alternatives.toml)
+set(SG_REQUIRED_MARGIN 2)
+
+add_test(NAME calibration.bake-softpipe
+         COMMAND shadergrade bake --sheet grading/sheet1.toml --no-mistakes --driver softpipe
+                 --out ${SG_CALIBRATION}/softpipe
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calibration.bake-softpipe PROPERTIES
+  FIXTURES_SETUP sg_softpipe_images ENVIRONMENT GALLIUM_DRIVER=softpipe LABELS calibration)
+
+add_test(NAME calibration.bake-llvmpipe-128
+         COMMAND shadergrade bake --sheet grading/sheet1.toml --no-mistakes
+                 --out ${SG_CALIBRATION}/llvmpipe-128
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calibration.bake-llvmpipe-128 PROPERTIES
+  FIXTURES_SETUP sg_lp128_images ENVIRONMENT LP_NATIVE_VECTOR_WIDTH=128 LABELS calibration)
+
+add_test(NAME calibration.llvmpipe
+         COMMAND shadergrade calibrate --sheet grading/sheet1.toml
+                 --alternatives ${SG_ALTERNATIVES}
+                 --reference-images softpipe=${SG_CALIBRATION}/softpipe
+                 --reference-images llvmpipe-128=${SG_CALIBRATION}/llvmpipe-128
+                 --out ${SG_CALIBRATION}/out-llvmpipe --report ${SG_CALIBRATION}/llvmpipe.txt
+                 --require-margin ${SG_REQUIRED_MARGIN}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calibration.llvmpipe PROPERTIES
+  FIXTURES_REQUIRED "sg_softpipe_images;sg_lp128_images" LABELS calibration)
+
+foreach(config softpipe llvmpipe-128)
+  if(config STREQUAL softpipe)
+    set(env GALLIUM_DRIVER=softpipe)
+  else()
+    set(env LP_NATIVE_VECTOR_WIDTH=128)
+  endif()
+  add_test(NAME calibration.student-on-${config}
+           COMMAND shadergrade calibrate --sheet exercises/sheet1 --baked
+                   --alternatives ${SG_ALTERNATIVES}
+                   --out ${SG_CALIBRATION}/out-${config} --report ${SG_CALIBRATION}/${config}.txt
+                   --require-margin ${SG_REQUIRED_MARGIN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(calibration.student-on-${config} PROPERTIES
+    ENVIRONMENT ${env} LABELS calibration)
+endforeach()

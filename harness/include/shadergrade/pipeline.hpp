@@ -25,6 +25,17 @@ namespace sg {
 enum class Verdict { pass, fail, error, timeout, crash, skipped };
 const char* verdict_name(Verdict verdict);
 
+// The known mistake (see MistakeSpec) whose render a failing scene resembles:
+// within the task's tolerance of it, and closer to it than to the reference.
+struct MistakeMatch {
+  std::string id;
+  std::string title;
+  std::string hint;
+  std::string hint_de;
+  double mean_error = 0;  // mean FLIP of the student's render against the mistake's
+  double differing_share = 0;
+};
+
 struct SceneResult {
   std::string scene_id;
   std::string description;
@@ -36,7 +47,8 @@ struct SceneResult {
   // What the reference draws; shared with the grader's memo, so a batch
   // holds each reference image once.
   std::shared_ptr<const Image> reference;
-  std::string reference_origin;  // "rendered", "cached" or "baked"
+  std::string reference_origin;         // "rendered", "cached" or "baked"
+  std::optional<MistakeMatch> mistake;  // for a failing scene, when one matches
 };
 
 struct TaskResult {
@@ -76,6 +88,7 @@ struct PhaseTimes {
   double render = 0;
   double reference = 0;  // rendering or loading reference images
   double compare = 0;
+  double diagnose = 0;  // matching failing renders against the known mistakes
 };
 
 struct GraderOptions {
@@ -85,8 +98,11 @@ struct GraderOptions {
   std::filesystem::path cache_dir;
   bool include_hidden = false;
   int flip_threads = 1;
-  // Prefer baked images even where the reference shaders are present.
+  // Prefer baked images even where the reference shaders are present (for
+  // the references and the known mistakes alike).
   bool prefer_baked = false;
+  // Match failing renders against the sheet's known mistakes.
+  bool diagnose = true;
 };
 
 // Where a task's reference image comes from: the solution shaders (rendered
@@ -123,6 +139,22 @@ class Grader {
   // The reference image for a task and scene.
   Result<ReferenceImage> reference(const TaskSpec& task, const SceneSpec& scene);
 
+  // The sheet's known mistakes (loaded on first use). A catalogue that does
+  // not load leaves this empty and its errors in mistakes_diagnostics().
+  const std::vector<MistakeSpec>& mistakes();
+  const Diagnostics& mistakes_diagnostics();
+
+  // What a known mistake draws on a scene: rendered from its shaders where
+  // they are present (and cached like a reference), else its baked image.
+  Result<ReferenceImage> mistake_image(const TaskSpec& task, const MistakeSpec& mistake,
+                                       const SceneSpec& scene);
+
+  // The known mistake a student's failing render resembles, if any: the
+  // render must be within the task's tolerance of the mistake's render and
+  // closer to it (by mean FLIP) than to the reference.
+  std::optional<MistakeMatch> diagnose(const TaskSpec& task, const SceneSpec& scene,
+                                       const Image& student, const Comparison& against_reference);
+
   // A hash of everything a scene's look depends on besides the shaders: its
   // definition and the bytes of its mesh and texture files. Baked images
   // record it so that a stale one is noticed.
@@ -150,9 +182,22 @@ class Grader {
   Result<ProgramId> build(const TaskSpec& task, const std::filesystem::path& dir,
                           Diagnostics& diagnostics);
   Result<Image> draw(ProgramId program, const SceneSpec& scene);
-  Result<ReferenceImage> baked_reference(const TaskSpec& task, const SceneSpec& scene);
+  // Where an image of a task's solution (the reference, or a known mistake)
+  // comes from, and how messages name it.
+  struct Solution {
+    std::string memo;                  // key in images_
+    std::string name;                  // "the reference solution", "known mistake 'x'"
+    std::filesystem::path shader_dir;  // may lack the shaders
+    std::filesystem::path baked_path;  // the baked image of this scene
+    std::string manifest_entry;        // its entry in the baked manifest
+  };
+  Result<ReferenceImage> solution_image(const TaskSpec& task, const SceneSpec& scene,
+                                        const Solution& solution);
+  Result<ReferenceImage> baked_image(const TaskSpec& task, const SceneSpec& scene,
+                                     const Solution& solution);
   void set_activity(std::string what);
-  std::string reference_key(const TaskSpec& task, const SceneSpec& scene);
+  std::string render_key(const TaskSpec& task, const SceneSpec& scene,
+                         const std::filesystem::path& shader_dir);
 
   SheetSpec sheet_;
   GraderOptions options_;
@@ -161,9 +206,11 @@ class Grader {
   Diagnostics backend_error_;
   bool backend_tried_ = false;
   std::map<std::string, std::unique_ptr<PreparedScene>> scenes_;
-  std::map<std::string, ReferenceImage> references_;
-  std::map<std::string, ProgramId> reference_programs_;
+  std::map<std::string, ReferenceImage> images_;  // references and mistakes, by Solution::memo
+  std::map<std::string, ProgramId> solution_programs_;  // by task and shader folder
   std::optional<nlohmann::json> baked_manifest_;
+  std::optional<std::vector<MistakeSpec>> mistakes_;
+  Diagnostics mistakes_diagnostics_;
   mutable std::mutex activity_mutex_;
   Activity activity_;
 };
@@ -190,5 +237,10 @@ std::string display_path(const std::filesystem::path& path);
 // Name of a baked reference image: <dir>/<task>/<scene>.png
 std::filesystem::path baked_image_path(const SheetSpec& sheet, const std::string& task_id,
                                        const std::string& scene_id);
+
+// Name of a baked image of a known mistake: <dir>/mistakes/<task>/<id>/<scene>.png
+std::filesystem::path baked_mistake_path(const SheetSpec& sheet, const std::string& task_id,
+                                         const std::string& mistake_id,
+                                         const std::string& scene_id);
 
 }  // namespace sg

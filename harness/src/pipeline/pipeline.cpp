@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -72,37 +73,69 @@ ProgramBindings contract_bindings(const ShaderInterface& interface) {
   return out;
 }
 
-// The reference cache stores raw floats: decoding a 16-bit PNG costs tens of
-// milliseconds, reading 3 MB from the page cache about one. Layout: the
-// magic, width and height as int32, then width * height * 3 floats.
-constexpr char kCacheMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '1', '\n'};
+// The cache stores raw pixels: decoding a PNG costs milliseconds, reading
+// the bytes from the page cache a fraction of that. Layout: an 8-byte magic,
+// width and height as int32, then width * height * 3 samples: floats for
+// textures, bytes for renders (which are quantised to 8 bits anyway, so the
+// bytes hold them exactly at a quarter of the size).
+constexpr char kFloatMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '1', '\n'};
+constexpr char kByteMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '8', '\n'};
+
+enum class CacheFormat { floats, bytes };
 
 // Several processes may fill one cache; each writes its own temporary file.
-bool write_cached_image(const Image& image, const fs::path& path) {
+bool write_cached_image(const Image& image, const fs::path& path, CacheFormat format) {
   const std::int32_t size[2] = {image.width, image.height};
+  const std::string_view header(reinterpret_cast<const char*>(size), sizeof size);
+  if (format == CacheFormat::floats) {
+    return write_file_atomically(
+               path, {std::string_view(kFloatMagic, sizeof kFloatMagic), header,
+                      std::string_view(reinterpret_cast<const char*>(image.pixels.data()),
+                                       image.pixels.size() * sizeof(float))})
+        .empty();
+  }
+  std::string bytes(image.pixels.size(), '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const float v = std::clamp(image.pixels[i], 0.0f, 1.0f);
+    bytes[i] = static_cast<char>(static_cast<std::uint8_t>(std::lround(v * 255.0f)));
+  }
   return write_file_atomically(path,
-                               {std::string_view(kCacheMagic, sizeof kCacheMagic),
-                                std::string_view(reinterpret_cast<const char*>(size), sizeof size),
-                                std::string_view(reinterpret_cast<const char*>(image.pixels.data()),
-                                                 image.pixels.size() * sizeof(float))})
+                               {std::string_view(kByteMagic, sizeof kByteMagic), header, bytes})
       .empty();
 }
 
 std::optional<Image> read_cached_image(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  char magic[sizeof kCacheMagic];
+  char magic[sizeof kFloatMagic];
   std::int32_t size[2];
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kCacheMagic, sizeof magic) != 0 ||
-      !in.read(reinterpret_cast<char*>(size), sizeof size) || size[0] <= 0 || size[1] <= 0 ||
-      size[0] > 16384 || size[1] > 16384) {
+  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
+      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384) {
     return std::nullopt;
   }
   Image image(size[0], size[1]);
-  if (!in.read(reinterpret_cast<char*>(image.pixels.data()),
-               static_cast<std::streamsize>(image.pixels.size() * sizeof(float)))) {
-    return std::nullopt;
+  if (std::memcmp(magic, kFloatMagic, sizeof magic) == 0) {
+    if (!in.read(reinterpret_cast<char*>(image.pixels.data()),
+                 static_cast<std::streamsize>(image.pixels.size() * sizeof(float)))) {
+      return std::nullopt;
+    }
+    return image;
+  }
+  if (std::memcmp(magic, kByteMagic, sizeof magic) != 0) return std::nullopt;
+  std::string bytes(image.pixels.size(), '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    image.pixels[i] = static_cast<float>(static_cast<std::uint8_t>(bytes[i])) / 255.0f;
   }
   return image;
+}
+
+// Mean absolute difference of two same-sized images over all channels: a
+// cheap distance that ranks the known mistakes before FLIP confirms one.
+double mean_absolute_difference(const Image& a, const Image& b) {
+  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1e30;
+  double sum = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::fabs(a.pixels[i] - b.pixels[i]);
+  return sum / static_cast<double>(a.pixels.size());
 }
 
 }  // namespace
@@ -183,6 +216,11 @@ fs::path baked_image_path(const SheetSpec& sheet, const std::string& task_id,
   return sheet.baked_images_dir / task_id / (scene_id + ".png");
 }
 
+fs::path baked_mistake_path(const SheetSpec& sheet, const std::string& task_id,
+                            const std::string& mistake_id, const std::string& scene_id) {
+  return sheet.baked_images_dir / "mistakes" / task_id / mistake_id / (scene_id + ".png");
+}
+
 Result<ShaderSource> read_shader(const fs::path& path, ShaderStage stage) {
   const std::string shown = display_path(path);
   std::error_code ec;
@@ -235,7 +273,7 @@ Grader::Grader(SheetSpec sheet, GraderOptions options)
 
 Grader::~Grader() {
   if (backend_) {
-    for (const auto& [key, program] : reference_programs_) backend_->release_program(program);
+    for (const auto& [key, program] : solution_programs_) backend_->release_program(program);
   }
 }
 
@@ -332,7 +370,7 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
     if (!cached.empty()) {
       std::error_code ec;
       fs::create_directories(options_.cache_dir, ec);
-      (void)write_cached_image(out, cached);
+      (void)write_cached_image(out, cached, CacheFormat::floats);
     }
     return {};
   };
@@ -410,10 +448,11 @@ Result<Image> Grader::render(const TaskSpec& task, const SceneSpec& scene,
   return image;
 }
 
-std::string Grader::reference_key(const TaskSpec& task, const SceneSpec& scene) {
+std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
+                               const fs::path& shader_dir) {
   auto prepared = prepare(scene);
-  auto vertex = file_bytes(sheet_.reference_dir / task.vertex_file);
-  auto fragment = file_bytes(sheet_.reference_dir / task.fragment_file);
+  auto vertex = file_bytes(shader_dir / task.vertex_file);
+  auto fragment = file_bytes(shader_dir / task.fragment_file);
   auto r = renderer();
   std::string key = std::string(kRenderRevision) + '\n' + (r ? *r : std::string()) + '\n' + vertex +
                     '\n' + fragment + '\n' + (prepared ? (*prepared)->content_hash : std::string());
@@ -426,8 +465,9 @@ Result<std::string> Grader::scene_hash(const SceneSpec& scene) {
   return (*prepared)->content_hash;
 }
 
-Result<ReferenceImage> Grader::baked_reference(const TaskSpec& task, const SceneSpec& scene) {
-  const fs::path path = baked_image_path(sheet_, task.id, scene.id);
+Result<ReferenceImage> Grader::baked_image(const TaskSpec& task, const SceneSpec& scene,
+                                           const Solution& solution) {
+  const fs::path& path = solution.baked_path;
   if (!baked_manifest_) {
     // Read once; a missing or broken manifest only costs the staleness check.
     baked_manifest_ = nlohmann::json::object();
@@ -438,11 +478,12 @@ Result<ReferenceImage> Grader::baked_reference(const TaskSpec& task, const Scene
   }
   std::error_code ec;
   if (!fs::exists(path, ec)) {
-    return single_error(
-        display_path(path), 0,
-        "no reference for task '" + task.id + "', scene '" + scene.id +
-            "': the reference shaders are not in " + display_path(sheet_.reference_dir) +
-            " and no baked image is here (a tutor makes them with `shadergrade bake`)");
+    return single_error(display_path(path), 0,
+                        "no image of " + solution.name + " for task '" + task.id + "', scene '" +
+                            scene.id + "': its shaders are not in " +
+                            display_path(solution.shader_dir) +
+                            " and no baked image is here (a tutor makes them with "
+                            "`shadergrade bake`)");
   }
   auto image = read_image(path);
   if (!image) return image.diagnostics();
@@ -455,10 +496,9 @@ Result<ReferenceImage> Grader::baked_reference(const TaskSpec& task, const Scene
   }
   ReferenceImage baked{std::make_shared<const Image>(std::move(image.value())), "baked", {}};
   const auto& entries = (*baked_manifest_)["images"];
-  const std::string entry = task.id + "/" + scene.id;
   auto hash = scene_hash(scene);
-  if (hash && entries.is_object() && entries.contains(entry) &&
-      entries[entry].value("scene_hash", std::string()) != *hash) {
+  if (hash && entries.is_object() && entries.contains(solution.manifest_entry) &&
+      entries[solution.manifest_entry].value("scene_hash", std::string()) != *hash) {
     baked.warnings.warning(display_path(path), 0,
                            "this baked image was made for an earlier version of scene '" +
                                scene.id + "'; a tutor should run `shadergrade bake` again");
@@ -466,59 +506,141 @@ Result<ReferenceImage> Grader::baked_reference(const TaskSpec& task, const Scene
   return baked;
 }
 
-Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& scene) {
-  const std::string memo = task.id + "/" + scene.id;
-  if (auto it = references_.find(memo); it != references_.end()) return it->second;
-  Stopwatch watch(times_.reference);
+Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneSpec& scene,
+                                              const Solution& solution) {
+  if (auto it = images_.find(solution.memo); it != images_.end()) return it->second;
 
   std::error_code ec;
-  const bool have_shaders = !sheet_.reference_dir.empty() &&
-                            fs::is_regular_file(sheet_.reference_dir / task.vertex_file, ec) &&
-                            fs::is_regular_file(sheet_.reference_dir / task.fragment_file, ec);
+  const bool have_shaders = !solution.shader_dir.empty() &&
+                            fs::is_regular_file(solution.shader_dir / task.vertex_file, ec) &&
+                            fs::is_regular_file(solution.shader_dir / task.fragment_file, ec);
   if (!have_shaders || options_.prefer_baked) {
-    auto baked = baked_reference(task, scene);
-    if (baked) references_[memo] = *baked;
+    auto baked = baked_image(task, scene, solution);
+    if (baked) images_[solution.memo] = *baked;
     if (baked || !have_shaders) return baked;
   }
 
   fs::path cached;
   if (!options_.cache_dir.empty()) {
-    cached = options_.cache_dir / (reference_key(task, scene) + ".f32");
+    cached = options_.cache_dir / (render_key(task, scene, solution.shader_dir) + ".img");
     if (auto image = read_cached_image(cached)) {
-      references_[memo] =
+      images_[solution.memo] =
           ReferenceImage{std::make_shared<const Image>(std::move(*image)), "cached", {}};
-      return references_[memo];
+      return images_[solution.memo];
     }
   }
 
-  // Reference programs are kept for the whole run: every scene of a task uses one.
+  // Solution programs are kept for the whole run: every scene of a task uses one.
+  const std::string program_key = task.id + "\n" + solution.shader_dir.string();
   ProgramId program = 0;
-  if (auto it = reference_programs_.find(task.id); it != reference_programs_.end()) {
+  if (auto it = solution_programs_.find(program_key); it != solution_programs_.end()) {
     program = it->second;
   } else {
     Diagnostics diagnostics;
-    auto built = build(task, sheet_.reference_dir, diagnostics);
+    auto built = build(task, solution.shader_dir, diagnostics);
     if (!built) {
       Diagnostics out;
-      out.error(display_path(sheet_.reference_dir), 0,
-                "the reference solution of task '" + task.id + "' does not build:");
+      out.error(display_path(solution.shader_dir), 0,
+                solution.name + " of task '" + task.id + "' does not build:");
       out.append(diagnostics);
       return out;
     }
     program = *built;
-    reference_programs_[task.id] = program;
+    solution_programs_[program_key] = program;
   }
-  set_activity("rendering the reference of task '" + task.id + "', scene '" + scene.id + "'");
+  set_activity("rendering " + solution.name + " of task '" + task.id + "', scene '" + scene.id +
+               "'");
   auto image = draw(program, scene);
   if (!image) return image.diagnostics();
   if (!cached.empty()) {
     fs::create_directories(options_.cache_dir, ec);
     // A cache that cannot be written only costs time; the render is still good.
-    (void)write_cached_image(*image, cached);
+    (void)write_cached_image(*image, cached, CacheFormat::bytes);
   }
-  references_[memo] =
+  images_[solution.memo] =
       ReferenceImage{std::make_shared<const Image>(std::move(image.value())), "rendered", {}};
-  return references_[memo];
+  return images_[solution.memo];
+}
+
+Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& scene) {
+  Stopwatch watch(times_.reference);
+  return solution_image(
+      task, scene,
+      {"reference/" + task.id + "/" + scene.id, "the reference solution", sheet_.reference_dir,
+       baked_image_path(sheet_, task.id, scene.id), task.id + "/" + scene.id});
+}
+
+const std::vector<MistakeSpec>& Grader::mistakes() {
+  if (!mistakes_) {
+    mistakes_.emplace();
+    if (!sheet_.mistakes_file.empty()) {
+      auto loaded = load_mistakes(sheet_.mistakes_file);
+      if (loaded) {
+        *mistakes_ = std::move(loaded.value());
+      } else {
+        mistakes_diagnostics_ = loaded.diagnostics();
+      }
+    }
+  }
+  return *mistakes_;
+}
+
+const Diagnostics& Grader::mistakes_diagnostics() {
+  mistakes();
+  return mistakes_diagnostics_;
+}
+
+Result<ReferenceImage> Grader::mistake_image(const TaskSpec& task, const MistakeSpec& mistake,
+                                             const SceneSpec& scene) {
+  const std::string entry = "mistakes/" + task.id + "/" + mistake.id + "/" + scene.id;
+  return solution_image(task, scene,
+                        {entry, "known mistake '" + mistake.id + "'", mistake.dir,
+                         baked_mistake_path(sheet_, task.id, mistake.id, scene.id), entry});
+}
+
+std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSpec& scene,
+                                             const Image& student,
+                                             const Comparison& against_reference) {
+  Stopwatch watch(times_.diagnose);
+  set_activity("matching scene '" + scene.id + "' of task '" + task.id +
+               "' against the known mistakes");
+  auto reference_image = reference(task, scene);
+  if (!reference_image) return std::nullopt;
+  const double to_reference = mean_absolute_difference(student, *reference_image->image);
+
+  // Rank by the cheap distance; only the nearest few are worth a FLIP.
+  struct Candidate {
+    const MistakeSpec* mistake;
+    std::shared_ptr<const Image> image;
+    double distance;
+  };
+  std::vector<Candidate> candidates;
+  for (const MistakeSpec& mistake : mistakes()) {
+    if (mistake.task != task.id) continue;
+    // A mistake without an image here (no shaders, not baked) cannot be
+    // matched; that is the sheet's gap, not the student's problem.
+    auto image = mistake_image(task, mistake, scene);
+    if (!image) continue;
+    const double distance = mean_absolute_difference(student, *image->image);
+    if (distance < to_reference) candidates.push_back({&mistake, image->image, distance});
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  constexpr std::size_t kConfirmed = 2;
+  if (candidates.size() > kConfirmed) candidates.resize(kConfirmed);
+
+  FlipOptions flip;
+  flip.pixels_per_degree = sheet_.pixels_per_degree;
+  flip.threads = options_.flip_threads;
+  std::optional<MistakeMatch> best;
+  for (const Candidate& c : candidates) {
+    const Comparison to_mistake = compare_images(*c.image, student, task.tolerance, flip);
+    if (!to_mistake.passed() || to_mistake.stats.mean >= against_reference.stats.mean) continue;
+    if (best && best->mean_error <= to_mistake.stats.mean) continue;
+    best = MistakeMatch{c.mistake->id,      c.mistake->title,      c.mistake->hint,
+                        c.mistake->hint_de, to_mistake.stats.mean, to_mistake.differing_share};
+  }
+  return best;
 }
 
 TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
@@ -557,13 +679,17 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
       any_error = true;
     } else {
       result.diagnostics.append(reference_image->warnings);
-      Stopwatch watch(times_.compare);
       s.rendered = true;
       s.student = std::move(image.value());
       s.reference = reference_image->image;
       s.reference_origin = reference_image->origin;
-      s.comparison = compare_images(*s.reference, s.student, task.tolerance, flip);
+      {
+        Stopwatch watch(times_.compare);
+        s.comparison = compare_images(*s.reference, s.student, task.tolerance, flip);
+      }
       s.passed = s.comparison.passed();
+      if (!s.passed && options_.diagnose)
+        s.mistake = diagnose(task, *scene, s.student, s.comparison);
     }
     result.scenes.push_back(std::move(s));
   }
@@ -607,6 +733,15 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
       continue;
     }
     result.tasks.push_back(run_task(task, student_dir));
+  }
+  // A broken catalogue costs the diagnosis, not the grade: say so as a warning.
+  if (options_.diagnose && !result.all_passed()) {
+    for (const Diagnostic& d : mistakes_diagnostics()) {
+      result.diagnostics.warning(d.file, d.line,
+                                 "known-mistakes catalogue: " + d.message +
+                                     " (failing scenes are not matched against known mistakes)",
+                                 d.column);
+    }
   }
   return result;
 }

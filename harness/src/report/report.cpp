@@ -182,6 +182,41 @@ Diagnostics write_scene_images(const CheckResult& result, const fs::path& out_di
   return diagnostics;
 }
 
+namespace {
+
+// What happened to the specular highlight, as a sentence, or "" when the
+// reference has none or it is about the same.
+std::string describe_highlight(const SceneResult& scene) {
+  if (!scene.reference) return "";
+  const HighlightChange h = compare_highlights(*scene.reference, scene.student);
+  if (!h.has_highlight) return "";
+  const double ref = static_cast<double>(h.reference.pixels);
+  const double test = static_cast<double>(h.test.pixels);
+  if (h.test.pixels == 0) return " The highlight is missing or much dimmer than in the reference.";
+  const double moved = std::hypot(h.test.x - h.reference.x, h.test.y - h.reference.y);
+  // Beyond about the highlight's own radius, it is somewhere else.
+  const double radius = std::sqrt(ref / 3.14159265358979);
+  std::string out;
+  if (test > 1.6 * ref) {
+    out += " The highlight is too wide (" + with_thousands(h.test.pixels) + " px, the reference " +
+           with_thousands(h.reference.pixels) + " px).";
+  } else if (test < 0.6 * ref) {
+    out += " The highlight is too narrow (" + with_thousands(h.test.pixels) +
+           " px, the reference " + with_thousands(h.reference.pixels) + " px).";
+  }
+  if (moved > std::max(6.0, radius)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  " The highlight sits at about (%.0f, %.0f); in the reference it is at "
+                  "(%.0f, %.0f).",
+                  h.test.x, h.test.y, h.reference.x, h.reference.y);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance) {
   const Comparison& c = scene.comparison;
   const int width = scene.student.width, height = scene.student.height;
@@ -211,6 +246,7 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
   } else {
     out += "No region stands out, but the image as a whole is off.";
   }
+  out += describe_highlight(scene);
   if (!c.mean_ok) {
     out += " The mean error " + format("%.3f", c.stats.mean) + " is over the limit " +
            format("%.3g", tolerance.max_mean_error) + ": a global colour or brightness error.";
@@ -246,6 +282,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     out << "   " << task.title << "\n";
 
     for (const auto& d : task.diagnostics) out << "      " << d.to_string() << "\n";
+    std::vector<std::string> hinted;  // known mistakes whose hint this task has shown
     for (const auto& scene : task.scenes) {
       if (!scene.rendered) continue;
       if (scene.passed && !options.verbose) continue;
@@ -253,6 +290,16 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
       out << "    " << style(scene.passed ? "32" : "31", mark) << " " << scene.scene_id;
       if (!scene.description.empty()) out << style("2", " (" + scene.description + ")");
       out << "\n";
+      if (!scene.passed && scene.mistake) {
+        // The hint in full once per task; later scenes only point back to it.
+        const bool repeated =
+            std::find(hinted.begin(), hinted.end(), scene.mistake->id) != hinted.end();
+        out << "         "
+            << style("33", repeated ? "Same known mistake as above: " + scene.mistake->title + "."
+                                    : scene.mistake->hint)
+            << "\n";
+        hinted.push_back(scene.mistake->id);
+      }
       if (!scene.passed) out << "         " << describe_difference(scene, tolerance) << "\n";
       out << "         " << style("2", scene_statistics(scene, tolerance)) << "\n";
       if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
@@ -287,6 +334,7 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
     for (const auto& scene : task.scenes) {
       if (!scene.rendered) continue;
       output << (scene.passed ? "pass " : "FAIL ") << scene.scene_id << ": ";
+      if (!scene.passed && scene.mistake) output << scene.mistake->hint << " ";
       if (!scene.passed) output << describe_difference(scene, tolerance) << " ";
       output << scene_statistics(scene, tolerance) << "\n";
       if (auto it = images.find(scene_key(task, scene)); it != images.end()) {

@@ -1,0 +1,101 @@
+// Calibration: how far the tolerances sit from both catalogues. Every correct
+// alternative must pass every scene (also against references from other
+// renderers), every known mistake must fail a public scene, and the diagnosis
+// must name each mistake on some scene. The margins say how much room the
+// tolerances leave on either side.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shadergrade/pipeline.hpp"
+
+namespace sg {
+
+// Reference images made by another renderer configuration: a folder that
+// `shadergrade bake` wrote (<dir>/<task>/<scene>.png).
+struct ReferenceSet {
+  std::string name;  // e.g. "softpipe"
+  std::filesystem::path dir;
+};
+
+// One render compared with one reference image.
+struct CalibrationScore {
+  std::string entry;  // the alternative's or the mistake's id
+  std::string scene;
+  std::string reference;  // "same renderer" or a ReferenceSet's name
+  double share = 0;       // differing share
+  double mean = 0;        // mean FLIP
+  // How much of the tolerance the render uses: the larger of share over
+  // max_error_share and mean over max_mean_error. A render passes when it is
+  // at most 1.
+  double usage = 0;
+  bool passed = false;
+};
+
+struct MistakeOutcome {
+  std::string id;
+  std::optional<CalibrationScore> strongest;  // its public scene with the largest usage
+  bool caught() const { return strongest && !strongest->passed; }
+  std::string diagnosed_on;                // a scene where the diagnosis named this mistake
+  std::vector<std::string> confused_with;  // other mistakes the diagnosis named for it
+};
+
+struct SceneCalibration {
+  std::string scene;
+  bool hidden = false;
+  std::optional<CalibrationScore> worst_alternative;
+  // Of the mistakes this (public) scene catches, the one nearest to passing.
+  std::optional<CalibrationScore> closest_caught_mistake;
+  int mistakes_passing = 0;  // mistakes that look correct on this scene
+};
+
+struct TaskCalibration {
+  std::string task;
+  Tolerance tolerance;
+  int alternatives = 0;
+  std::vector<SceneCalibration> scenes;
+  std::vector<MistakeOutcome> mistakes;
+  std::vector<CalibrationScore> failing_alternatives;  // must stay empty
+  std::optional<CalibrationScore> worst_alternative;   // over every scene and reference
+  const MistakeOutcome* weakest_mistake() const;       // smallest strongest usage
+  // How far the tolerance could be scaled before a verdict flips: the
+  // smaller of 1 / (worst alternative's usage) and the weakest mistake's
+  // usage. Above 1 both catalogues are separated; 0 when a verdict is wrong.
+  double margin() const;
+  // The factor to multiply the default bounds (Tolerance{}) by so that they
+  // sit at the geometric middle between the worst alternative and the
+  // weakest mistake. An exact alternative counts as using 1% of the defaults.
+  double centring_factor() const;
+  // The rule that sets a task's bounds: the default bounds (0.1% of the
+  // pixels clearly different, mean FLIP 0.05: what a careful viewer
+  // accepts) times the centring factor, but never looser than the defaults
+  // and never tighter than kTighterLimit of them (room for renderers not
+  // measured here); two significant digits.
+  Tolerance suggested_tolerance() const;
+  static constexpr double kTighterLimit = 0.25;
+  Diagnostics diagnostics;  // entries that did not build or render
+};
+
+struct CalibrationOptions {
+  std::vector<ReferenceSet> other_references;
+  std::vector<std::string> task_ids;  // empty: every task
+};
+
+// Renders both catalogues with the grader's backend and scores them. Known
+// mistakes come from the grader's sheet; alternatives are given.
+std::vector<TaskCalibration> calibrate(Grader& grader,
+                                       const std::vector<AlternativeSpec>& alternatives,
+                                       const CalibrationOptions& options);
+
+// The table: per task and scene the worst alternative, the closest caught
+// mistake and the margin; then per task the summary and any problem.
+std::string calibration_report(const std::vector<TaskCalibration>& tasks);
+
+// Every verdict right and every task's margin at least `required_margin`;
+// what is wrong otherwise, one message each.
+Diagnostics check_calibration(const std::vector<TaskCalibration>& tasks, double required_margin);
+
+}  // namespace sg

@@ -1,0 +1,338 @@
+#include "shadergrade/calibrate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "shadergrade/image.hpp"
+
+namespace sg {
+
+namespace {
+
+CalibrationScore score(const Comparison& c, const Tolerance& t, std::string entry,
+                       std::string scene, std::string reference) {
+  CalibrationScore s;
+  s.entry = std::move(entry);
+  s.scene = std::move(scene);
+  s.reference = std::move(reference);
+  s.share = c.differing_share;
+  s.mean = c.stats.mean;
+  s.usage = std::max(t.max_error_share > 0 ? s.share / t.max_error_share : 0.0,
+                     t.max_mean_error > 0 ? s.mean / t.max_mean_error : 0.0);
+  if (c.size_mismatch) s.usage = 1e9;
+  s.passed = c.passed();
+  return s;
+}
+
+void keep_max(std::optional<CalibrationScore>& slot, const CalibrationScore& s) {
+  if (!slot || s.usage > slot->usage) slot = s;
+}
+
+void keep_min(std::optional<CalibrationScore>& slot, const CalibrationScore& s) {
+  if (!slot || s.usage < slot->usage) slot = s;
+}
+
+FlipOptions flip_options(const Grader& grader) {
+  FlipOptions flip;
+  flip.pixels_per_degree = grader.sheet().pixels_per_degree;
+  flip.threads = 2;
+  return flip;
+}
+
+// Renders one alternative on every scene and compares it with the
+// references of this renderer and of every other set.
+void score_alternative(Grader& grader, const TaskSpec& task, const AlternativeSpec& alternative,
+                       const CalibrationOptions& options, TaskCalibration& out) {
+  const FlipOptions flip = flip_options(grader);
+  for (const SceneSpec* scene : grader.scenes_of(task)) {
+    auto image = grader.render(task, *scene, alternative.dir);
+    if (!image) {
+      out.diagnostics.append(image.diagnostics());
+      out.failing_alternatives.push_back({alternative.id, scene->id, "same renderer", 1, 1, 1e9});
+      continue;
+    }
+    SceneCalibration& row = *std::find_if(out.scenes.begin(), out.scenes.end(),
+                                          [&](const auto& r) { return r.scene == scene->id; });
+    auto record = [&](const Image& reference, const std::string& name) {
+      const CalibrationScore s = score(compare_images(reference, *image, task.tolerance, flip),
+                                       task.tolerance, alternative.id, scene->id, name);
+      keep_max(row.worst_alternative, s);
+      keep_max(out.worst_alternative, s);
+      if (!s.passed) out.failing_alternatives.push_back(s);
+    };
+    if (auto reference = grader.reference(task, *scene)) {
+      record(*reference->image, "same renderer");
+    } else {
+      out.diagnostics.append(reference.diagnostics());
+    }
+    for (const ReferenceSet& set : options.other_references) {
+      const std::filesystem::path path = set.dir / task.id / (scene->id + ".png");
+      auto other = read_image(path);
+      if (!other) {
+        out.diagnostics.append(other.diagnostics());
+        continue;
+      }
+      record(*other, set.name);
+    }
+  }
+}
+
+// Renders one known mistake on the public scenes, compares it with the
+// reference and asks the diagnosis what it looks like.
+void score_mistake(Grader& grader, const TaskSpec& task, const MistakeSpec& mistake,
+                   TaskCalibration& out) {
+  const FlipOptions flip = flip_options(grader);
+  MistakeOutcome outcome;
+  outcome.id = mistake.id;
+  for (const SceneSpec* scene : grader.scenes_of(task)) {
+    if (scene->hidden) continue;
+    auto image = grader.render(task, *scene, mistake.dir);
+    auto reference = grader.reference(task, *scene);
+    if (!image || !reference) {
+      out.diagnostics.append(image.diagnostics());
+      out.diagnostics.append(reference.diagnostics());
+      continue;
+    }
+    const Comparison c = compare_images(*reference->image, *image, task.tolerance, flip);
+    const CalibrationScore s = score(c, task.tolerance, mistake.id, scene->id, "same renderer");
+    keep_max(outcome.strongest, s);
+    SceneCalibration& row = *std::find_if(out.scenes.begin(), out.scenes.end(),
+                                          [&](const auto& r) { return r.scene == scene->id; });
+    if (s.passed) {
+      ++row.mistakes_passing;
+      continue;
+    }
+    keep_min(row.closest_caught_mistake, s);
+    const auto match = grader.diagnose(task, *scene, *image, c);
+    if (match && match->id == mistake.id) {
+      if (outcome.diagnosed_on.empty()) outcome.diagnosed_on = scene->id;
+    } else if (match && std::find(outcome.confused_with.begin(), outcome.confused_with.end(),
+                                  match->id) == outcome.confused_with.end()) {
+      outcome.confused_with.push_back(match->id);
+    }
+  }
+  out.mistakes.push_back(std::move(outcome));
+}
+
+std::string fixed(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// Left-aligned in a column, with at least two spaces before the next one.
+std::string pad(std::string s, std::size_t width) {
+  s.resize(std::max(width, s.size() + 2), ' ');
+  return s;
+}
+
+// "0.12% 0.0041 eye-space" (share, mean FLIP, entry), or "-".
+std::string describe(const std::optional<CalibrationScore>& s, bool with_reference = false) {
+  if (!s) return "-";
+  std::string out = fixed("%.3f%%", s->share * 100) + " " + fixed("%.4f", s->mean) + " " + s->entry;
+  if (with_reference && s->reference != "same renderer") out += " vs " + s->reference;
+  return out;
+}
+
+std::string factor(double f) {
+  if (!std::isfinite(f)) return "inf";
+  return fixed(f >= 100 ? "x%.0f" : "x%.2g", f);
+}
+
+}  // namespace
+
+const MistakeOutcome* TaskCalibration::weakest_mistake() const {
+  const MistakeOutcome* weakest = nullptr;
+  for (const auto& m : mistakes) {
+    const double usage = m.strongest ? m.strongest->usage : 0.0;
+    if (!weakest || usage < (weakest->strongest ? weakest->strongest->usage : 0.0)) weakest = &m;
+  }
+  return weakest;
+}
+
+double TaskCalibration::margin() const {
+  const MistakeOutcome* weakest = weakest_mistake();
+  const double high = weakest && weakest->strongest ? weakest->strongest->usage : 0.0;
+  const double worst = worst_alternative ? worst_alternative->usage : 0.0;
+  const double low = worst > 0 ? 1.0 / worst : INFINITY;
+  if (!failing_alternatives.empty()) return 0.0;
+  return std::min(low, high);
+}
+
+namespace {
+
+// Usage against the default bounds (Tolerance{}), which the rule scales; it
+// does not move when a spec's bounds do, so the rule has a fixed point.
+double default_usage(const CalibrationScore& s) {
+  const Tolerance defaults;
+  return std::max(s.share / defaults.max_error_share, s.mean / defaults.max_mean_error);
+}
+
+}  // namespace
+
+double TaskCalibration::centring_factor() const {
+  const MistakeOutcome* weakest = weakest_mistake();
+  if (!weakest || !weakest->strongest || !worst_alternative) return 1.0;
+  // An alternative that matches exactly gives no lower end; a hundredth of
+  // the default bounds stands in for it, so the factor stays finite.
+  const double low = std::max(default_usage(*worst_alternative), 0.01);
+  return std::sqrt(low * default_usage(*weakest->strongest));
+}
+
+Tolerance TaskCalibration::suggested_tolerance() const {
+  // Rounded to two significant digits, so the numbers in a spec stay readable.
+  auto round2 = [](double v) {
+    if (v <= 0) return v;
+    const double scale = std::pow(10.0, std::floor(std::log10(v)) - 1);
+    return std::round(v / scale) * scale;
+  };
+  const double f = std::clamp(centring_factor(), kTighterLimit, 1.0);
+  Tolerance t = tolerance;
+  t.max_error_share = round2(Tolerance{}.max_error_share * f);
+  t.max_mean_error = round2(Tolerance{}.max_mean_error * f);
+  return t;
+}
+
+std::vector<TaskCalibration> calibrate(Grader& grader,
+                                       const std::vector<AlternativeSpec>& alternatives,
+                                       const CalibrationOptions& options) {
+  std::vector<TaskCalibration> out;
+  for (const TaskSpec& task : grader.sheet().tasks) {
+    if (!options.task_ids.empty() && std::find(options.task_ids.begin(), options.task_ids.end(),
+                                               task.id) == options.task_ids.end()) {
+      continue;
+    }
+    TaskCalibration t;
+    t.task = task.id;
+    t.tolerance = task.tolerance;
+    for (const SceneSpec* scene : grader.scenes_of(task)) {
+      t.scenes.push_back({scene->id, scene->hidden, std::nullopt, std::nullopt, 0});
+    }
+    for (const AlternativeSpec& alternative : alternatives) {
+      if (alternative.task != task.id) continue;
+      ++t.alternatives;
+      score_alternative(grader, task, alternative, options, t);
+    }
+    for (const MistakeSpec& mistake : grader.mistakes()) {
+      if (mistake.task == task.id) score_mistake(grader, task, mistake, t);
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
+  std::ostringstream out;
+  for (const TaskCalibration& t : tasks) {
+    out << "task " << t.task << ": " << t.alternatives << " correct alternatives, "
+        << t.mistakes.size() << " known mistakes; a scene passes with at most "
+        << fixed("%.3g%%", t.tolerance.max_error_share * 100) << " of its pixels over FLIP "
+        << fixed("%.3g", t.tolerance.error_threshold) << " and a mean FLIP of at most "
+        << fixed("%.3g", t.tolerance.max_mean_error) << "\n";
+    out << "  " << pad("scene", 24) << pad("worst correct: share, mean", 46)
+        << pad("closest caught mistake", 52) << "margin\n";
+    for (const SceneCalibration& s : t.scenes) {
+      std::string name = s.scene + (s.hidden ? " (hidden)" : "");
+      std::string margin = "-";
+      if (s.worst_alternative && s.closest_caught_mistake) {
+        const double low =
+            s.worst_alternative->usage > 0 ? 1 / s.worst_alternative->usage : INFINITY;
+        margin = factor(std::min(low, s.closest_caught_mistake->usage));
+      }
+      std::string mistake = describe(s.closest_caught_mistake);
+      if (!s.hidden && s.mistakes_passing > 0) {
+        mistake += " (" + std::to_string(s.mistakes_passing) + " pass here)";
+      }
+      out << "  " << pad(name, 24) << pad(describe(s.worst_alternative, true), 46)
+          << pad(s.hidden ? "(mistakes are scored on public scenes)" : mistake, 52) << margin
+          << "\n";
+    }
+    out << "  " << pad("known mistake", 24) << pad("most visible on: usage, share, mean", 46)
+        << "named by the diagnosis on\n";
+    for (const auto& m : t.mistakes) {
+      std::string strongest = "-";
+      if (m.strongest) {
+        strongest = m.strongest->scene + ": " + fixed("%.2f", m.strongest->usage) + ", " +
+                    fixed("%.3f%%", m.strongest->share * 100) + ", " +
+                    fixed("%.4f", m.strongest->mean);
+      }
+      out << "  " << pad(m.id, 24) << pad(strongest, 46)
+          << (m.diagnosed_on.empty() ? std::string("NEVER") : m.diagnosed_on) << "\n";
+    }
+    const MistakeOutcome* weakest = t.weakest_mistake();
+    out << "  worst correct: "
+        << (t.worst_alternative
+                ? fixed("%.1f%%", t.worst_alternative->usage * 100) + " of the tolerance (" +
+                      t.worst_alternative->entry + " on " + t.worst_alternative->scene + ", " +
+                      t.worst_alternative->reference + ")"
+                : std::string("-"))
+        << "\n";
+    out << "  weakest mistake: "
+        << (weakest && weakest->strongest
+                ? fixed("%.2f", weakest->strongest->usage) + " times the tolerance (" +
+                      weakest->id + " on " + weakest->strongest->scene + ")"
+                : std::string("-"))
+        << "\n";
+    const Tolerance suggested = t.suggested_tolerance();
+    const bool as_suggested =
+        std::abs(suggested.max_error_share - t.tolerance.max_error_share) <=
+            1e-9 + 0.01 * suggested.max_error_share &&
+        std::abs(suggested.max_mean_error - t.tolerance.max_mean_error) <=
+            1e-9 + 0.01 * suggested.max_mean_error;
+    out << "  margin " << factor(t.margin()) << "; the rule puts the bounds at share "
+        << fixed("%.2g%%", suggested.max_error_share * 100) << ", mean "
+        << fixed("%.2g", suggested.max_mean_error) << " (centring factor "
+        << fixed("%.2g", t.centring_factor()) << " of the defaults)"
+        << (as_suggested ? ", as the spec has them" : ", the spec differs") << "\n";
+    for (const auto& m : t.mistakes) {
+      if (!m.caught()) out << "  NOT CAUGHT: mistake " << m.id << " passes every public scene\n";
+      if (m.diagnosed_on.empty()) {
+        out << "  NOT NAMED: the diagnosis never names mistake " << m.id;
+        if (!m.confused_with.empty()) {
+          out << " (it names " << m.confused_with.front() << " instead)";
+        }
+        out << "\n";
+      }
+    }
+    for (const auto& a : t.failing_alternatives) {
+      out << "  WRONG VERDICT: correct alternative " << a.entry << " fails scene " << a.scene
+          << " (" << a.reference << ", share " << fixed("%.4f%%", a.share * 100) << ", mean "
+          << fixed("%.4f", a.mean) << ")\n";
+    }
+    for (const auto& d : t.diagnostics) out << "  " << d.to_string() << "\n";
+    out << "\n";
+  }
+  return out.str();
+}
+
+Diagnostics check_calibration(const std::vector<TaskCalibration>& tasks, double required_margin) {
+  Diagnostics out;
+  for (const TaskCalibration& t : tasks) {
+    out.append(t.diagnostics);
+    for (const auto& a : t.failing_alternatives) {
+      out.error("", 0,
+                "task " + t.task + ": correct alternative '" + a.entry + "' fails scene '" +
+                    a.scene + "' (" + a.reference + ")");
+    }
+    for (const auto& m : t.mistakes) {
+      if (!m.caught()) {
+        out.error("", 0,
+                  "task " + t.task + ": known mistake '" + m.id + "' passes every public scene");
+      }
+      if (m.diagnosed_on.empty()) {
+        out.error("", 0,
+                  "task " + t.task + ": the diagnosis never names known mistake '" + m.id + "'");
+      }
+    }
+    if (t.margin() < required_margin) {
+      out.error("", 0,
+                "task " + t.task + ": margin " + factor(t.margin()) + " is below the required " +
+                    factor(required_margin));
+    }
+  }
+  return out;
+}
+
+}  // namespace sg

@@ -1,0 +1,124 @@
+// `shadergrade check`: grades one student's folder and reports.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "shadergrade/files.hpp"
+#include "shadergrade/report.hpp"
+#include "shadergrade/spec.hpp"
+
+namespace sg::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CheckOptions {
+  CommonOptions common;
+  std::string student;
+  std::vector<std::string> tasks;
+  std::string out = "out";
+  std::string json;
+  std::string cache;
+  std::string images = "failing";
+  std::string color = "auto";
+  bool verbose = false;
+  bool baked = false;
+  bool no_cache = false;
+};
+
+int run_check(const CheckOptions& opt) {
+  auto sheet = load_sheet(opt.common.sheet);
+  if (!sheet) {
+    print_diagnostics(sheet.diagnostics());
+    return kExitSetup;
+  }
+  print_diagnostics(sheet.diagnostics());
+  fs::path student = opt.student.empty() ? sheet->default_student_dir : fs::path(opt.student);
+  if (student.empty()) student = "student/" + sheet->id;
+
+  GraderOptions options = grader_options(opt.common);
+  options.prefer_baked = opt.baked;
+  // A tutor's grading file adds hidden scenes; grading with it means them.
+  options.include_hidden = !sheet->grading_file.empty();
+  if (!opt.no_cache)
+    options.cache_dir = opt.cache.empty() ? fs::path(opt.out) / ".cache" : fs::path(opt.cache);
+  Grader grader(sheet.value(), options);
+  const auto started = std::chrono::steady_clock::now();
+  CheckResult result = [&] {
+    Watchdog watchdog(grader, opt.common.time_limit);
+    return grader.check(student, opt.tasks);
+  }();
+  if (result.tasks.empty() && result.diagnostics.has_errors()) {
+    print_diagnostics(result.diagnostics);
+    return kExitSetup;
+  }
+
+  ImageIndex images;
+  const ImagePolicy policy = opt.images == "all"    ? ImagePolicy::all
+                             : opt.images == "none" ? ImagePolicy::none
+                                                    : ImagePolicy::failing;
+  Diagnostics written = write_scene_images(result, opt.out, policy, images);
+  print_diagnostics(written);
+
+  TerminalOptions terminal;
+  terminal.color = use_color(opt.color);
+  terminal.verbose = opt.verbose;
+  std::cout << terminal_report(result, grader.sheet(), images, terminal);
+
+  if (opt.verbose) {
+    const PhaseTimes& t = grader.times();
+    std::printf(
+        "\ntimes: setup %.3f s, validate %.3f s, compile %.3f s, render %.3f s, "
+        "reference %.3f s, compare %.3f s, diagnose %.3f s\n",
+        t.backend_setup, t.validate, t.compile, t.render, t.reference, t.compare, t.diagnose);
+  }
+
+  if (!opt.json.empty()) {
+    auto json = gradescope_results(result, grader.sheet(), images);
+    json["execution_time"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    Diagnostics d = write_file_atomically(opt.json, {json.dump(2) + "\n"});
+    print_diagnostics(d);
+    if (d.has_errors()) return kExitSetup;
+  }
+  if (result.setup_failed()) return kExitSetup;
+  return result.all_passed() ? kExitPass : kExitFail;
+}
+
+}  // namespace
+
+Command add_check_command(CLI::App& app) {
+  auto opt = std::make_shared<CheckOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("check",
+                         "grade one student's shaders\n\nExamples:\n  shadergrade check\n"
+                         "  shadergrade check --task phong --out out/\n"
+                         "  shadergrade check --student ~/sheet1 --json results.json");
+  add_common(cmd, opt->common);
+  cmd->add_option("--student", opt->student,
+                  "the student's folder (default: the sheet's, student/sheet1)");
+  cmd->add_option("--task", opt->tasks, "grade only this task (repeatable)");
+  cmd->add_option("--out", opt->out, "folder for diff images and the cache")->capture_default_str();
+  cmd->add_option("--json", opt->json, "write Gradescope-style results.json here");
+  cmd->add_option("--images", opt->images, "which scenes get diff images")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"failing", "all", "none"}));
+  cmd->add_option("--color", opt->color, "colour the output")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  cmd->add_flag("--verbose,-v", opt->verbose, "also show passing scenes' statistics");
+  cmd->add_flag("--baked", opt->baked,
+                "compare with the baked reference images even where the solution shaders "
+                "are present");
+  cmd->add_option("--cache", opt->cache,
+                  "folder for cached reference renders (default: OUT/.cache)");
+  cmd->add_flag("--no-cache", opt->no_cache, "render the references afresh");
+
+  return {cmd, [opt] { return run_check(*opt); }};
+}
+
+}  // namespace sg::cli

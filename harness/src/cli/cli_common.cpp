@@ -1,0 +1,39 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+namespace sg::cli {
+
+void print_diagnostics(const Diagnostics& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << d.to_string() << "\n";
+}
+
+bool use_color(const std::string& mode) {
+  if (mode == "always") return true;
+  if (mode == "never") return false;
+  return std::getenv("NO_COLOR") == nullptr && isatty(STDOUT_FILENO) != 0;
+}
+
+void add_common(CLI::App* app, CommonOptions& common) {
+  app->add_option("--sheet", common.sheet, "sheet folder or spec file")->capture_default_str();
+  app->add_option("--driver", common.driver, "Mesa Gallium driver: llvmpipe (default) or softpipe")
+      ->check(CLI::IsMember({"", "llvmpipe", "softpipe"}));
+  app->add_option("--threads", common.threads, "threads for the FLIP filters")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app->add_option("--time-limit", common.time_limit,
+                  "seconds one compile or render may take before the run is stopped")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 3600.0));
+}
+
+GraderOptions grader_options(const CommonOptions& common) {
+  GraderOptions options;
+  options.backend.gallium_driver = common.driver;
+  options.flip_threads = common.threads;
+  return options;
+}
+
+}  // namespace sg::cli

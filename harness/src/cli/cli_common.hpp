@@ -1,0 +1,100 @@
+// What the subcommands of `shadergrade` share: exit codes, options every
+// command takes, the watchdog, and how a command registers itself.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "shadergrade/diagnostics.hpp"
+#include "shadergrade/pipeline.hpp"
+
+namespace sg::cli {
+
+// Exit codes: 0 every task passes (compare: within tolerance; calibrate:
+// every verdict right), 1 some task fails or does not build, 2 usage or
+// setup error (bad spec, no renderer, a reference that cannot be had).
+constexpr int kExitPass = 0;
+constexpr int kExitFail = 1;
+constexpr int kExitSetup = 2;
+
+void print_diagnostics(const Diagnostics& diagnostics);
+
+// "auto" colours a terminal unless NO_COLOR is set.
+bool use_color(const std::string& mode);
+
+struct CommonOptions {
+  std::string sheet = "exercises/sheet1";
+  std::string driver;
+  int threads = 2;
+  double time_limit = 60;
+};
+
+void add_common(CLI::App* app, CommonOptions& common);
+GraderOptions grader_options(const CommonOptions& common);
+
+// Stops the process when one step of the grader (a compile, a render) takes
+// longer than the limit: a shader with an endless loop never returns from
+// the driver, and a student's check must end with a message, not hang.
+// (A batch of submissions wants each one in a child process instead.)
+class Watchdog {
+ public:
+  Watchdog(const Grader& grader, double limit_seconds)
+      : grader_(grader), limit_(limit_seconds), thread_([this] { watch(); }) {}
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::milliseconds(200), [this] { return done_; })) {
+      const Grader::Activity now = grader_.activity();
+      if (now.what.empty()) continue;
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - now.since).count();
+      if (seconds > limit_) {
+        std::fprintf(stderr,
+                     "error: gave up after %.0f s %s: does a loop in the shader never end?\n"
+                     "The tasks after it were not graded; check them alone with --task ID. "
+                     "--time-limit sets the limit.\n",
+                     limit_, now.what.c_str());
+        std::fflush(stderr);
+        std::_Exit(kExitFail);
+      }
+    }
+  }
+
+  const Grader& grader_;
+  const double limit_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+// A subcommand registers its options on the app and returns what runs it.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_check_command(CLI::App& app);
+Command add_bake_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
+Command add_calibrate_command(CLI::App& app);
+
+}  // namespace sg::cli

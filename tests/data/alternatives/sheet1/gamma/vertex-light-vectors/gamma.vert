@@ -1,0 +1,28 @@
+#version 330 core
+// Alternative: passes the unnormalised uLightPos - P and uCameraPos - P (affine in P, so interpolation is exact); MVP parenthesised.
+
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aTexCoord;
+
+uniform mat4 uModel;
+uniform mat4 uView;
+uniform mat4 uProjection;
+uniform mat3 uNormalMatrix;
+uniform vec3 uCameraPos;
+uniform vec3 uLightPos;
+
+out vec3 vToLight;
+out vec3 vToEye;
+out vec3 vNormal;
+out vec2 vTexCoord;
+
+void main() {
+    vec4 p = vec4(aPosition, 1.0);
+    vec3 worldPos = (uModel * p).xyz;
+    vToLight = uLightPos - worldPos;
+    vToEye = uCameraPos - worldPos;
+    vNormal = uNormalMatrix * aNormal;
+    vTexCoord = aTexCoord;
+    gl_Position = uProjection * (uView * (uModel * p));
+}

@@ -1,0 +1,10 @@
+#version 330 core
+// Alternative: same as the reference (the lighting moved to eye space in the vertex shader).
+
+in vec3 vColor;
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    fragColor = vec4(vColor, 1.0);
+}
