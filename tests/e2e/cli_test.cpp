@@ -32,6 +32,7 @@ void edit_spec(const fs::path& sheet_dir, const std::string& from, const std::st
 
 const std::string kReferenceLine = "reference = \"../../reference/sheet1\"";
 const std::string kBakedLine = "baked_images = \"../../reference/sheet1/images\"";
+const std::string kMistakesLine = "mistakes = \"../../reference/sheet1/mistakes/mistakes.toml\"";
 
 // A student folder holding copies of the reference solutions.
 void copy_reference_solutions(const fs::path& to) {
@@ -217,6 +218,23 @@ TEST(BakedReferences, AreUsedWhenTheSolutionsAreAbsent) {
       run_shadergrade("check --color never --sheet '" + (kit.path() / "exercises/sheet1").string() +
                       "' --student reference/sheet1 --out '" + out.path().string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(kit.path() / "images/mistakes/normalmap/green-flipped/bumps-plane.png"));
+
+  // The kit's mistakes catalogue has the hints but none of the mistakes'
+  // shaders: their baked images stand in, and the diagnosis still works.
+  fs::create_directories(kit.path() / "mistakes");
+  fs::copy_file(reference1_dir() / "mistakes/mistakes.toml", kit.path() / "mistakes/mistakes.toml");
+  edit_spec(kit.path() / "exercises/sheet1", kMistakesLine,
+            "mistakes = \"../../mistakes/mistakes.toml\"");
+  CommandResult mistaken = run_shadergrade(
+      "check --color never --task normalmap --sheet '" +
+      (kit.path() / "exercises/sheet1").string() +
+      "' --student reference/sheet1/mistakes/normalmap/green-flipped --out '" +
+      out.path().string() + "'");
+  EXPECT_EQ(mistaken.exit_code, 1) << mistaken.output;
+  EXPECT_NE(mistaken.output.find("the green (y) component of the tangent-space normal is negated"),
+            std::string::npos)
+      << mistaken.output;
 }
 
 TEST(BakedReferences, AStaleImageIsNamedWithAWarning) {

@@ -157,7 +157,8 @@ struct MistakeSpec {
 };
 
 // Reads a mistakes catalogue (reference/<sheet>/mistakes/mistakes.toml); each
-// entry's shaders live in <catalogue folder>/<task>/<id>/.
+// entry's shaders live in <catalogue folder>/<task>/<id>/, where a student
+// kit has none (its baked images stand in).
 Result<std::vector<MistakeSpec>> load_mistakes(const std::filesystem::path& file);
 
 // A correct solution written differently from the reference (another space,

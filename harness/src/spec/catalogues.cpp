@@ -25,12 +25,13 @@ struct Entry {
 };
 
 // Reads the [[<kind>]] entries of a catalogue, checking what all catalogues
-// share: known keys only, task/id/title present, no duplicates, a shader
-// folder per entry. `required` names further keys an entry must have.
+// share: known keys only, task/id/title present, no duplicates, and (when
+// `require_shaders`) a shader folder per entry. `required` names further
+// keys an entry must have.
 Result<std::vector<Entry>> read_entries(const fs::path& file, const std::string& kind,
                                         const std::set<std::string>& keys,
                                         const std::vector<std::string>& required,
-                                        toml::table& root) {
+                                        bool require_shaders, toml::table& root) {
   const std::string shown = file.generic_string();
   auto text = read_file(file);
   if (!text) return single_error(shown, 0, "cannot read the " + kind + " catalogue");
@@ -80,7 +81,7 @@ Result<std::vector<Entry>> read_entries(const fs::path& file, const std::string&
     }
     e.dir = file.parent_path() / e.task / e.id;
     std::error_code ec;
-    if (!fs::is_directory(e.dir, ec)) {
+    if (require_shaders && !fs::is_directory(e.dir, ec)) {
       diagnostics.error(shown, line,
                         kind + " '" + e.id + "' has no shaders in " + e.dir.generic_string());
     }
@@ -93,9 +94,12 @@ Result<std::vector<Entry>> read_entries(const fs::path& file, const std::string&
 }  // namespace
 
 Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file) {
+  // A student kit ships the catalogue and the mistakes' baked images but not
+  // their shaders (each is nearly a solution), so the folders may be absent.
   toml::table root;
   auto entries =
-      read_entries(file, "mistake", {"task", "id", "title", "hint", "hint_de"}, {"hint"}, root);
+      read_entries(file, "mistake", {"task", "id", "title", "hint", "hint_de"}, {"hint"},
+                   /*require_shaders=*/false, root);
   if (!entries) return entries.diagnostics();
   std::vector<MistakeSpec> out;
   for (const Entry& e : *entries) {
@@ -114,7 +118,8 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file) {
 
 Result<std::vector<AlternativeSpec>> load_alternatives(const fs::path& file) {
   toml::table root;
-  auto entries = read_entries(file, "alternative", {"task", "id", "title"}, {}, root);
+  auto entries = read_entries(file, "alternative", {"task", "id", "title"}, {},
+                              /*require_shaders=*/true, root);
   if (!entries) return entries.diagnostics();
   std::vector<AlternativeSpec> out;
   for (const Entry& e : *entries) out.push_back({e.task, e.id, e.title, e.dir, e.line});
