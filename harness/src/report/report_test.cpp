@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 namespace sg {
 namespace {
 
@@ -101,6 +104,76 @@ TEST(GradescopeResults, HasTheLayoutGradescopeReads) {
   for (const char* key : {"output", "visibility", "stdout_visibility"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
+}
+
+}  // namespace
+}  // namespace sg
+
+namespace sg {
+namespace {
+
+// A reference with a white spot of radius r at (cx, cy) on a grey disc.
+std::shared_ptr<const Image> spot(double cx, double cy, double r) {
+  auto im = std::make_shared<Image>(100, 100);
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      const bool on_spot = std::hypot(x - cx, y - cy) < r;
+      const bool on_disc = std::hypot(x - 50.0, y - 50.0) < 45;
+      float* p = im->pixel(x, y);
+      p[0] = p[1] = p[2] = on_spot ? 1.0f : (on_disc ? 0.4f : 0.0f);
+    }
+  }
+  return im;
+}
+
+TEST(DescribeDifference, SaysWhatHappenedToTheHighlight) {
+  SceneResult wide = failing_scene(0.1, {20, 20, 80, 80});
+  wide.reference = spot(50, 50, 4);
+  wide.student = *spot(50, 50, 9);
+  EXPECT_NE(describe_difference(wide, {}).find("The highlight is too wide"), std::string::npos);
+
+  SceneResult moved = failing_scene(0.1, {20, 20, 80, 80});
+  moved.reference = spot(35, 35, 4);
+  moved.student = *spot(65, 60, 4);
+  const std::string text = describe_difference(moved, {});
+  EXPECT_NE(text.find("The highlight sits at about (65, 60); in the reference it is at (35, 35)"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("too wide"), std::string::npos) << text;
+
+  SceneResult missing = failing_scene(-0.1, {20, 20, 80, 80});
+  missing.reference = spot(50, 50, 4);
+  missing.student = Image(100, 100, 0.4f);
+  EXPECT_NE(describe_difference(missing, {}).find("The highlight is missing"), std::string::npos);
+}
+
+TEST(TerminalReport, NamesAKnownMistakeOnceAndPointsBackToIt) {
+  CheckResult r = sample_result();
+  TaskResult& task = r.tasks[0];
+  task.verdict = Verdict::fail;
+  SceneResult first = failing_scene(-0.1, {5, 5, 30, 20});
+  first.mistake = MistakeMatch{"not-renormalised",
+                               "interpolated normal not renormalised",
+                               "Your image matches a render where the interpolated normal is not "
+                               "renormalised. Normalise N in the fragment shader.",
+                               "",
+                               0.001,
+                               0};
+  SceneResult second = first;
+  second.scene_id = "knot";
+  task.scenes = {first, second};
+  const std::string text = terminal_report(r, SheetSpec{}, {}, {});
+  const std::string hint = "Your image matches a render where the interpolated normal is not";
+  ASSERT_NE(text.find(hint), std::string::npos) << text;
+  EXPECT_EQ(text.find(hint, text.find(hint) + 1), std::string::npos) << text;
+  EXPECT_NE(text.find("Same known mistake as above: interpolated normal not renormalised."),
+            std::string::npos)
+      << text;
+  // The description of the difference still follows the hint.
+  EXPECT_NE(text.find("darker there by 0.10"), std::string::npos) << text;
+  EXPECT_NE(
+      gradescope_results(r, SheetSpec{}, {})["tests"][0]["output"].get<std::string>().find(hint),
+      std::string::npos);
 }
 
 }  // namespace
