@@ -1,0 +1,10 @@
+#version 330 core
+// Student-style submission: the colour was lit per vertex; pass it on.
+
+in vec3 vColor;
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    fragColor = vec4(vColor, 1.0);
+}
