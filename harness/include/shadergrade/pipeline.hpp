@@ -190,6 +190,10 @@ class Grader {
     std::filesystem::path shader_dir;  // may lack the shaders
     std::filesystem::path baked_path;  // the baked image of this scene
     std::string manifest_entry;        // its entry in the baked manifest
+    // Keep the image for the grader's lifetime: references, which every
+    // submission of a batch needs, but not the many mistakes' images, which
+    // only failing scenes need and the cache returns quickly.
+    bool memoize = true;
   };
   Result<ReferenceImage> solution_image(const TaskSpec& task, const SceneSpec& scene,
                                         const Solution& solution);

@@ -485,7 +485,21 @@ Result<ReferenceImage> Grader::baked_image(const TaskSpec& task, const SceneSpec
                             " and no baked image is here (a tutor makes them with "
                             "`shadergrade bake`)");
   }
-  auto image = read_image(path);
+  // Decoded once into the cache: a kit's check reads every known mistake's
+  // image of a failing scene, and decoding a PNG costs far more than the bytes.
+  Result<Image> image = [&]() -> Result<Image> {
+    fs::path cached;
+    if (!options_.cache_dir.empty()) {
+      cached = options_.cache_dir / ("baked-" + hex64(content_hash(file_bytes(path))) + ".img");
+      if (auto hit = read_cached_image(cached)) return std::move(*hit);
+    }
+    auto decoded = read_image(path);
+    if (decoded && !cached.empty()) {
+      fs::create_directories(options_.cache_dir, ec);
+      (void)write_cached_image(*decoded, cached, CacheFormat::bytes);
+    }
+    return decoded;
+  }();
   if (!image) return image.diagnostics();
   if (image->width != scene.width || image->height != scene.height) {
     return single_error(display_path(path), 0,
@@ -509,6 +523,10 @@ Result<ReferenceImage> Grader::baked_image(const TaskSpec& task, const SceneSpec
 Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneSpec& scene,
                                               const Solution& solution) {
   if (auto it = images_.find(solution.memo); it != images_.end()) return it->second;
+  auto remember = [&](ReferenceImage image) {
+    if (solution.memoize) images_[solution.memo] = image;
+    return image;
+  };
 
   std::error_code ec;
   const bool have_shaders = !solution.shader_dir.empty() &&
@@ -516,17 +534,15 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
                             fs::is_regular_file(solution.shader_dir / task.fragment_file, ec);
   if (!have_shaders || options_.prefer_baked) {
     auto baked = baked_image(task, scene, solution);
-    if (baked) images_[solution.memo] = *baked;
-    if (baked || !have_shaders) return baked;
+    if (baked) return remember(*baked);
+    if (!have_shaders) return baked;
   }
 
   fs::path cached;
   if (!options_.cache_dir.empty()) {
     cached = options_.cache_dir / (render_key(task, scene, solution.shader_dir) + ".img");
     if (auto image = read_cached_image(cached)) {
-      images_[solution.memo] =
-          ReferenceImage{std::make_shared<const Image>(std::move(*image)), "cached", {}};
-      return images_[solution.memo];
+      return remember({std::make_shared<const Image>(std::move(*image)), "cached", {}});
     }
   }
 
@@ -557,9 +573,7 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
     // A cache that cannot be written only costs time; the render is still good.
     (void)write_cached_image(*image, cached, CacheFormat::bytes);
   }
-  images_[solution.memo] =
-      ReferenceImage{std::make_shared<const Image>(std::move(image.value())), "rendered", {}};
-  return images_[solution.memo];
+  return remember({std::make_shared<const Image>(std::move(image.value())), "rendered", {}});
 }
 
 Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& scene) {
@@ -567,7 +581,7 @@ Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& 
   return solution_image(
       task, scene,
       {"reference/" + task.id + "/" + scene.id, "the reference solution", sheet_.reference_dir,
-       baked_image_path(sheet_, task.id, scene.id), task.id + "/" + scene.id});
+       baked_image_path(sheet_, task.id, scene.id), task.id + "/" + scene.id, /*memoize=*/true});
 }
 
 const std::vector<MistakeSpec>& Grader::mistakes() {
@@ -595,7 +609,8 @@ Result<ReferenceImage> Grader::mistake_image(const TaskSpec& task, const Mistake
   const std::string entry = "mistakes/" + task.id + "/" + mistake.id + "/" + scene.id;
   return solution_image(task, scene,
                         {entry, "known mistake '" + mistake.id + "'", mistake.dir,
-                         baked_mistake_path(sheet_, task.id, mistake.id, scene.id), entry});
+                         baked_mistake_path(sheet_, task.id, mistake.id, scene.id), entry,
+                         /*memoize=*/false});
 }
 
 std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSpec& scene,
@@ -621,8 +636,11 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
     // matched; that is the sheet's gap, not the student's problem.
     auto image = mistake_image(task, mistake, scene);
     if (!image) continue;
+    // A render that matches a mistake is much nearer to it than to the
+    // reference; one about as far from both (a flat-colour template) is
+    // not worth a FLIP.
     const double distance = mean_absolute_difference(student, *image->image);
-    if (distance < to_reference) candidates.push_back({&mistake, image->image, distance});
+    if (distance < 0.5 * to_reference) candidates.push_back({&mistake, image->image, distance});
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
