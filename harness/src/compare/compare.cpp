@@ -61,6 +61,15 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
     c.mean_ok = false;
     return c;
   }
+  // Identical images have FLIP 0 everywhere and every pixel matches itself:
+  // the result is known without filtering. Most correct submissions render
+  // exactly the reference, so a batch skips most of its FLIP work here.
+  if (std::equal(reference.pixels.begin(), reference.pixels.end(), test.pixels.begin())) {
+    c.flip = FloatMap(reference.width, reference.height);
+    c.excused.assign(static_cast<std::size_t>(reference.width) * reference.height, 1);
+    c.stats = ErrorStatistics{};
+    return c;
+  }
   c.flip = flip_error_map(reference, test, flip_options);
   c.excused = position_tolerant_mask(reference, test, tolerance.mask_color_threshold,
                                      tolerance.mask_radius);

@@ -146,6 +146,21 @@ TEST(CompareImages, IdenticalImagesPass) {
   EXPECT_EQ(c.excused.size(), 64u * 64u);
 }
 
+// compare_images skips the filters for identical images; what it returns
+// must be what the full computation gives.
+TEST(CompareImages, TheShortcutForIdenticalImagesIsExact) {
+  const Image ref = shaded_disc(64, 64, 0);
+  const FloatMap full = flip_error_map(ref, ref);
+  EXPECT_EQ(*std::max_element(full.values.begin(), full.values.end()), 0.0f);
+  const auto mask = position_tolerant_mask(ref, ref, 8.0 / 255.0, 1);
+  EXPECT_EQ(std::count(mask.begin(), mask.end(), 1), 64 * 64);
+  const ErrorStatistics stats = error_statistics(full);
+  const Comparison c = compare_images(ref, ref, Tolerance{});
+  EXPECT_EQ(c.stats.mean, stats.mean);
+  EXPECT_EQ(c.stats.weighted_median, stats.weighted_median);
+  EXPECT_EQ(c.stats.max, stats.max);
+}
+
 TEST(CompareImages, AShiftedSilhouettePasses) {
   const Image ref = shaded_disc(128, 128, 0), test = shaded_disc(128, 128, 1);
   const Comparison c = compare_images(ref, test, Tolerance{});
