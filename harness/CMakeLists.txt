@@ -37,6 +37,7 @@ function(sg_module name)
 endfunction()
 
 sg_module(core DEPS PkgConfig::XXHASH)
+sg_module(submissions DEPS sg_core PkgConfig::ARCHIVE)
 
 # OpenImageIO lives in a plugin that sg_image loads on first use: linked
 # directly, its dependencies cost every process 0.4 s at start-up.

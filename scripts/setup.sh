@@ -16,6 +16,7 @@ packages=(
   libcli11-dev
   libtinyobjloader-dev
   libxxhash-dev           # content hashes for the caches
+  libarchive-dev          # unpacking students' .zip and .tar.gz submissions
   libgtest-dev
   libbenchmark-dev
 )
