@@ -129,7 +129,7 @@ TEST(CheckCommand, AnEndlessLoopEndsTheRunWithAMessageInsteadOfHanging) {
   CommandResult r =
       run_shadergrade("check --task phong --time-limit 3 --color never --student '" +
                       student.path().string() + "' --out '" + out.path().string() + "'");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("error: gave up after 3 s rendering scene 'sphere-lowpoly' of task "
                           "'phong': does a loop in the shader never end?"),
             std::string::npos)

@@ -171,6 +171,8 @@ class Grader {
   struct Activity {
     std::string what;  // e.g. "rendering scene 'knot' of task 'phong'"
     std::chrono::steady_clock::time_point since;
+    std::string task;  // the task being graded, empty between tasks
+    std::chrono::steady_clock::time_point task_since;
   };
   Activity activity() const;
 
@@ -200,6 +202,7 @@ class Grader {
   Result<ReferenceImage> baked_image(const TaskSpec& task, const SceneSpec& scene,
                                      const Solution& solution);
   void set_activity(std::string what);
+  void set_task(const std::string& task_id);
   std::string render_key(const TaskSpec& task, const SceneSpec& scene,
                          const std::filesystem::path& shader_dir);
 

@@ -48,4 +48,9 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
 nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sheet,
                                   const ImageIndex& images);
 
+// The whole result, machine-readable (what a batch reads back from each
+// child): per task its verdict, points and messages, per scene whether it
+// passed, its figures and the known mistake it resembles.
+nlohmann::json check_result_json(const CheckResult& result);
+
 }  // namespace sg

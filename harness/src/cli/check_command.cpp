@@ -22,12 +22,14 @@ struct CheckOptions {
   std::vector<std::string> tasks;
   std::string out = "out";
   std::string json;
+  std::string grades;
   std::string cache;
   std::string images = "failing";
   std::string color = "auto";
   bool verbose = false;
   bool baked = false;
   bool no_cache = false;
+  double task_time_limit = 0;
 };
 
 int run_check(const CheckOptions& opt) {
@@ -49,7 +51,7 @@ int run_check(const CheckOptions& opt) {
   Grader grader(sheet.value(), options);
   const auto started = std::chrono::steady_clock::now();
   CheckResult result = [&] {
-    Watchdog watchdog(grader, opt.common.time_limit);
+    Watchdog watchdog(grader, opt.common.time_limit, opt.task_time_limit);
     return grader.check(student, opt.tasks);
   }();
   if (result.tasks.empty() && result.diagnostics.has_errors()) {
@@ -85,6 +87,18 @@ int run_check(const CheckOptions& opt) {
     print_diagnostics(d);
     if (d.has_errors()) return kExitSetup;
   }
+  if (!opt.grades.empty()) {
+    // The phases' seconds too: a batch benchmark sums them over the students.
+    nlohmann::json grades = check_result_json(result);
+    const PhaseTimes& t = grader.times();
+    grades["times"] = {{"setup", t.backend_setup}, {"validate", t.validate},
+                       {"compile", t.compile},     {"render", t.render},
+                       {"reference", t.reference}, {"compare", t.compare},
+                       {"diagnose", t.diagnose}};
+    Diagnostics d = write_file_atomically(opt.grades, {grades.dump(2) + "\n"});
+    print_diagnostics(d);
+    if (d.has_errors()) return kExitSetup;
+  }
   if (result.setup_failed()) return kExitSetup;
   return result.all_passed() ? kExitPass : kExitFail;
 }
@@ -104,6 +118,8 @@ Command add_check_command(CLI::App& app) {
   cmd->add_option("--task", opt->tasks, "grade only this task (repeatable)");
   cmd->add_option("--out", opt->out, "folder for diff images and the cache")->capture_default_str();
   cmd->add_option("--json", opt->json, "write Gradescope-style results.json here");
+  cmd->add_option("--grades", opt->grades,
+                  "write the whole result as JSON here (verdicts, points, scenes, mistakes)");
   cmd->add_option("--images", opt->images, "which scenes get diff images")
       ->capture_default_str()
       ->check(CLI::IsMember({"failing", "all", "none"}));
@@ -117,6 +133,10 @@ Command add_check_command(CLI::App& app) {
   cmd->add_option("--cache", opt->cache,
                   "folder for cached reference renders (default: OUT/.cache)");
   cmd->add_flag("--no-cache", opt->no_cache, "render the references afresh");
+  cmd->add_option("--task-time-limit", opt->task_time_limit,
+                  "seconds one whole task may take before the run is stopped (0: no limit)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 36000.0));
 
   return {cmd, [opt] { return run_check(*opt); }};
 }

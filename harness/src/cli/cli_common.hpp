@@ -19,10 +19,13 @@ namespace sg::cli {
 
 // Exit codes: 0 every task passes (compare: within tolerance; calibrate:
 // every verdict right), 1 some task fails or does not build, 2 usage or
-// setup error (bad spec, no renderer, a reference that cannot be had).
+// setup error (bad spec, no renderer, a reference that cannot be had), 3 a
+// compile or render ran past the time limit and the run was stopped (a
+// batch marks that task `timeout`).
 constexpr int kExitPass = 0;
 constexpr int kExitFail = 1;
 constexpr int kExitSetup = 2;
+constexpr int kExitTimeout = 3;
 
 void print_diagnostics(const Diagnostics& diagnostics);
 
@@ -45,8 +48,12 @@ GraderOptions grader_options(const CommonOptions& common);
 // (A batch of submissions wants each one in a child process instead.)
 class Watchdog {
  public:
-  Watchdog(const Grader& grader, double limit_seconds)
-      : grader_(grader), limit_(limit_seconds), thread_([this] { watch(); }) {}
+  // `task_limit` (0: none) bounds a whole task, all its compiles and renders.
+  Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds = 0)
+      : grader_(grader),
+        limit_(limit_seconds),
+        task_limit_(task_limit_seconds),
+        thread_([this] { watch(); }) {}
   ~Watchdog() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -63,23 +70,33 @@ class Watchdog {
     std::unique_lock<std::mutex> lock(mutex_);
     while (!wake_.wait_for(lock, std::chrono::milliseconds(200), [this] { return done_; })) {
       const Grader::Activity now = grader_.activity();
-      if (now.what.empty()) continue;
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - now.since).count();
-      if (seconds > limit_) {
+      const auto clock = std::chrono::steady_clock::now();
+      const double step = std::chrono::duration<double>(clock - now.since).count();
+      const double task = std::chrono::duration<double>(clock - now.task_since).count();
+      if (!now.what.empty() && step > limit_) {
         std::fprintf(stderr,
                      "error: gave up after %.0f s %s: does a loop in the shader never end?\n"
                      "The tasks after it were not graded; check them alone with --task ID. "
                      "--time-limit sets the limit.\n",
                      limit_, now.what.c_str());
-        std::fflush(stderr);
-        std::_Exit(kExitFail);
+      } else if (task_limit_ > 0 && !now.task.empty() && task > task_limit_) {
+        std::fprintf(stderr,
+                     "error: gave up on task '%s' after %.0f s, its time limit, %s: does a loop "
+                     "in the shader run too long?\n",
+                     now.task.c_str(), task_limit_, now.what.c_str());
+      } else {
+        continue;
       }
+      // For a batch, which task ran out of time, in a line of its own.
+      if (!now.task.empty()) std::fprintf(stderr, "timeout-task: %s\n", now.task.c_str());
+      std::fflush(stderr);
+      std::_Exit(kExitTimeout);
     }
   }
 
   const Grader& grader_;
   const double limit_;
+  const double task_limit_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool done_ = false;
@@ -96,5 +113,7 @@ Command add_check_command(CLI::App& app);
 Command add_bake_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_calibrate_command(CLI::App& app);
+Command add_grade_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace sg::cli

@@ -299,7 +299,14 @@ Grader::Activity Grader::activity() const {
 
 void Grader::set_activity(std::string what) {
   std::lock_guard<std::mutex> lock(activity_mutex_);
-  activity_ = {std::move(what), std::chrono::steady_clock::now()};
+  activity_.what = std::move(what);
+  activity_.since = std::chrono::steady_clock::now();
+}
+
+void Grader::set_task(const std::string& task_id) {
+  std::lock_guard<std::mutex> lock(activity_mutex_);
+  activity_.task = task_id;
+  activity_.task_since = std::chrono::steady_clock::now();
 }
 
 Result<std::string> Grader::renderer() {
@@ -662,6 +669,11 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
 }
 
 TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
+  set_task(task.id);
+  struct TaskDone {
+    Grader* grader;
+    ~TaskDone() { grader->set_task(""); }
+  } done{this};
   TaskResult result;
   result.task_id = task.id;
   result.title = task.title;

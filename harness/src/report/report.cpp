@@ -361,4 +361,40 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
   };
 }
 
+nlohmann::json check_result_json(const CheckResult& result) {
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const auto& task : result.tasks) {
+    nlohmann::json messages = nlohmann::json::array();
+    for (const auto& d : task.diagnostics) messages.push_back(d.to_string());
+    nlohmann::json scenes = nlohmann::json::array();
+    for (const auto& scene : task.scenes) {
+      nlohmann::json s = {{"id", scene.scene_id},
+                          {"hidden", scene.hidden},
+                          {"rendered", scene.rendered},
+                          {"passed", scene.passed}};
+      if (scene.rendered) {
+        s["differing_share"] = scene.comparison.differing_share;
+        s["mean_error"] = scene.comparison.stats.mean;
+      }
+      if (scene.mistake) s["mistake"] = scene.mistake->id;
+      scenes.push_back(std::move(s));
+    }
+    tasks.push_back({{"id", task.task_id},
+                     {"verdict", verdict_name(task.verdict)},
+                     {"points", task.points},
+                     {"max_points", task.max_points},
+                     {"messages", messages},
+                     {"scenes", scenes}});
+  }
+  nlohmann::json messages = nlohmann::json::array();
+  for (const auto& d : result.diagnostics) messages.push_back(d.to_string());
+  return {{"sheet", result.sheet_id},
+          {"sheet_version", result.sheet_version},
+          {"renderer", result.renderer},
+          {"score", result.score()},
+          {"max_score", result.max_score()},
+          {"messages", messages},
+          {"tasks", tasks}};
+}
+
 }  // namespace sg

@@ -1,0 +1,127 @@
+// Grades a generated course with `shadergrade grade --jobs 2` and reports
+// submissions per second, the peak memory of a worker (one child process)
+// and the share of the children's time spent in Mesa (compiling and
+// rendering) against the harness (validation, references, FLIP,
+// diagnosis). Not a test.
+//
+//   build/bin/grade_bench [submissions=200] [jobs=2] [--public-only]
+//
+// The course: 60% correct submissions (the reference solutions), 30% with a
+// known mistake in one task, 10% with a task that does not compile; half of
+// them folders, a quarter .zip-less .tar.gz archives, a quarter folders
+// named like an LMS download.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "shadergrade/batch.hpp"
+#include "shadergrade/files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = SHADERGRADE_SOURCE_DIR;
+
+void copy_shaders(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from)) {
+    if (e.is_regular_file()) {
+      fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+    }
+  }
+}
+
+void make_course(const fs::path& dir, int count) {
+  const fs::path reference = kSource / "reference/sheet1";
+  const char* mistakes[] = {"phong/not-renormalised",  "gouraud/blinn",
+                            "normalmap/green-flipped", "gamma/no-encode",
+                            "phong/light-reversed",    "gamma/kd-decoded"};
+  for (int i = 0; i < count; ++i) {
+    char id[32];
+    std::snprintf(id, sizeof id, "s%04d", i);
+    const bool lms = i % 4 == 3, archive = i % 4 == 2;
+    const std::string name = lms ? std::string("Student_") + id + "_" + id + "_sheet1" : id;
+    const fs::path folder = archive ? dir / ".staging" / id / "sheet1" : dir / name;
+    copy_shaders(reference, folder);
+    if (i % 10 >= 6 && i % 10 <= 8) {
+      copy_shaders(reference / "mistakes" / mistakes[i % 6], folder);
+    } else if (i % 10 == 9) {
+      std::ofstream(folder / "gamma.frag") << "#version 330 core\nvoid main() { oops }\n";
+    }
+    if (archive) {
+      const std::string cmd = "tar -czf '" + (dir / (name + ".tar.gz")).string() + "' -C '" +
+                              (dir / ".staging" / id).string() + "' sheet1";
+      if (std::system(cmd.c_str()) != 0) std::exit(2);
+    }
+  }
+  fs::remove_all(dir / ".staging");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int count = argc > 1 ? std::atoi(argv[1]) : 200;
+  const int jobs = argc > 2 ? std::atoi(argv[2]) : 2;
+  const bool public_only = argc > 3 && std::string(argv[3]) == "--public-only";
+  const fs::path root =
+      fs::temp_directory_path() / ("shadergrade-grade-bench-" + std::to_string(getpid()));
+  make_course(root / "submissions", count);
+  const fs::path binary = fs::read_symlink("/proc/self/exe").parent_path() / "shadergrade";
+
+  std::vector<std::string> args = {
+      binary.string(),      "grade", (root / "submissions").string(), "--jobs",
+      std::to_string(jobs), "--out", (root / "grades").string()};
+  if (public_only) args.push_back("--public-only");
+  fs::current_path(kSource);  // grading/sheet1.toml is found from the repository root
+  sg::ChildLimits limits;
+  limits.wall_seconds = 3600;
+  const sg::ChildOutcome run = sg::run_child(args, limits);
+  if (run.exit_code != 0) {
+    std::fprintf(stderr, "grade failed (%d):\n%s\n", run.exit_code, run.output.c_str());
+    return 1;
+  }
+
+  // The workers' figures, from the journal and the children's grades.json.
+  long peak_rss = 0;
+  double mesa = 0, harness = 0, setup = 0;
+  std::ifstream journal(root / "grades/journal.jsonl");
+  std::string line;
+  int graded = 0;
+  while (std::getline(journal, line)) {
+    auto j = nlohmann::json::parse(line)["grade"];
+    peak_rss = std::max(peak_rss, j.value("max_rss_kb", 0L));
+    ++graded;
+    auto text = sg::read_file(root / "grades/students" / j.value("id", "") / "grades.json");
+    if (!text) continue;
+    auto g = nlohmann::json::parse(*text, nullptr, false);
+    if (g.is_discarded() || !g.contains("times")) continue;
+    const auto& t = g["times"];
+    mesa += t.value("compile", 0.0) + t.value("render", 0.0);
+    harness += t.value("validate", 0.0) + t.value("reference", 0.0) + t.value("compare", 0.0) +
+               t.value("diagnose", 0.0);
+    setup += t.value("setup", 0.0);
+  }
+  const double in_children = mesa + harness + setup;
+  std::printf("%d submissions (%s scenes), --jobs %d: %.1f s, %.2f submissions per second\n",
+              graded, public_only ? "public" : "public and hidden", jobs, run.seconds,
+              graded / run.seconds);
+  std::printf("peak memory of one worker: %.0f MiB (max RSS)\n", peak_rss / 1024.0);
+  std::printf(
+      "time inside the children's grading: Mesa (compile + render) %.0f%%, harness (validate, "
+      "references, FLIP, diagnosis) %.0f%%, GL context setup %.0f%%\n",
+      100 * mesa / in_children, 100 * harness / in_children, 100 * setup / in_children);
+  std::printf(
+      "(the rest of the wall time is process start-up, reading the sheet and writing "
+      "results: %.1f s of %.1f s per worker)\n",
+      run.seconds * jobs - in_children, run.seconds * jobs);
+  fs::remove_all(root);
+  return 0;
+}

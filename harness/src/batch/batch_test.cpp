@@ -1,0 +1,124 @@
+#include "shadergrade/batch.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+
+namespace sg {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RunChild, ReportsExitCodeAndOutput) {
+  const ChildOutcome o = run_child({"/bin/sh", "-c", "echo hello; echo oops >&2; exit 3"}, {});
+  ASSERT_TRUE(o.started);
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_EQ(o.signal, 0);
+  EXPECT_FALSE(o.killed_for_time);
+  EXPECT_NE(o.output.find("hello"), std::string::npos);
+  EXPECT_NE(o.output.find("oops"), std::string::npos);
+}
+
+TEST(RunChild, KillsAChildThatRunsTooLongWithItsProcessGroup) {
+  ChildLimits limits;
+  limits.wall_seconds = 0.5;
+  // The grandchild would outlive a kill of the child alone.
+  const ChildOutcome o = run_child({"/bin/sh", "-c", "sleep 30 & sleep 30"}, limits);
+  EXPECT_TRUE(o.killed_for_time);
+  EXPECT_EQ(o.signal, SIGKILL);
+  EXPECT_LT(o.seconds, 5.0);
+}
+
+TEST(RunChild, ReportsASignal) {
+  const ChildOutcome o = run_child({"/bin/sh", "-c", "kill -SEGV $$"}, {});
+  EXPECT_EQ(o.signal, SIGSEGV);
+}
+
+TEST(RunChild, AppliesTheMemoryLimit) {
+  ChildLimits limits;
+  limits.memory_bytes = 64u << 20;
+  // The shell holds 100 MB in a variable: over the limit, it cannot finish.
+  const ChildOutcome o = run_child(
+      {"/bin/sh", "-c", "x=$(head -c 100000000 /dev/zero | tr '\\0' a); echo length ${#x}"},
+      limits);
+  EXPECT_EQ(o.output.find("length 100000000"), std::string::npos) << o.output;
+  EXPECT_TRUE(o.exit_code != 0 || o.signal != 0) << o.output;
+}
+
+TEST(RunChild, AMissingProgramIsExitCode127) {
+  const ChildOutcome o = run_child({"/nonexistent/program"}, {});
+  EXPECT_EQ(o.exit_code, 127);
+}
+
+StudentGrade sample(const std::string& id, double phong) {
+  StudentGrade g;
+  g.id = id;
+  g.content_hash = "h-" + id;
+  g.tasks = {{"gouraud", "pass", 10, 10, {}, {}, ""},
+             {"phong",
+              phong == 10 ? "pass" : "fail",
+              phong,
+              10,
+              {"knot", "sphere-scaled"},
+              {"not-renormalised"},
+              ""}};
+  return g;
+}
+
+TEST(Gradebook, HasTheIdColumnATaskColumnEachAndTheTotalSortedById) {
+  const std::string csv =
+      gradebook_csv({sample("zoe", 10), sample("adam", 2.5)}, {"gouraud", "phong"}, "ID number");
+  EXPECT_EQ(csv,
+            "ID number,gouraud,phong,total\n"
+            "adam,10.00,2.50,12.50\n"
+            "zoe,10.00,10.00,20.00\n");
+}
+
+TEST(Gradebook, TaskDetailsListFailingScenesAndMistakesAndQuoteWhatNeedsIt) {
+  StudentGrade g = sample("adam", 2.5);
+  g.tasks[1].message = "line one\nsaid \"no\", twice";
+  const std::string csv = task_details_csv({g});
+  EXPECT_NE(csv.find("adam,phong,fail,2.50,10.00,knot sphere-scaled,not-renormalised,"
+                     "\"line one\nsaid \"\"no\"\", twice\""),
+            std::string::npos)
+      << csv;
+  EXPECT_EQ(csv_field("plain"), "plain");
+  EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+}
+
+TEST(Journal, KeepsResultsAcrossRunsAndIgnoresATornLineAndOtherSheets) {
+  const fs::path file = fs::temp_directory_path() / ("sg-journal-" + std::to_string(getpid()));
+  fs::remove(file);
+  {
+    Journal j(file, "sheet1@2");
+    j.load();
+    ASSERT_TRUE(j.append(sample("adam", 2.5)).empty());
+  }
+  {
+    std::ofstream(file, std::ios::app) << "{\"sheet\":\"sheet1@2\",\"grade\":{\"id\":\"zo";  // torn
+  }
+  Journal again(file, "sheet1@2");
+  again.load();
+  const StudentGrade* adam = again.find("adam", "h-adam");
+  ASSERT_NE(adam, nullptr);
+  EXPECT_DOUBLE_EQ(adam->total(), 12.5);
+  EXPECT_EQ(adam->tasks[1].mistakes, std::vector<std::string>{"not-renormalised"});
+  EXPECT_EQ(again.find("adam", "another-hash"), nullptr);  // the submission changed
+  Journal other(file, "sheet1@3");
+  other.load();
+  EXPECT_EQ(other.find("adam", "h-adam"), nullptr);  // the sheet changed
+  fs::remove(file);
+}
+
+TEST(Journal, RoundTripsAGrade) {
+  StudentGrade g = sample("adam", 2.5);
+  g.problem = "x";
+  g.seconds = 1.5;
+  const StudentGrade back = student_grade_from_json(to_json(g));
+  EXPECT_EQ(to_json(back), to_json(g));
+}
+
+}  // namespace
+}  // namespace sg

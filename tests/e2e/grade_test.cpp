@@ -1,0 +1,173 @@
+// `shadergrade grade` on a generated batch: correct, mistaken, broken,
+// missing, endless-loop submissions, a folder and an archive, an LMS-style
+// name; the gradebook's content, the resume after a killed run, and shards.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "e2e_support.hpp"
+#include "shadergrade/batch.hpp"
+#include "shadergrade/files.hpp"
+
+namespace sg::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) { return read_file(p).value_or(std::string()); }
+
+void copy_shaders(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& entry : fs::directory_iterator(from)) {
+    if (entry.is_regular_file()) {
+      fs::copy_file(entry.path(), to / entry.path().filename(),
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+}
+
+// The batch every test grades.
+void make_batch(const fs::path& dir) {
+  const fs::path reference = reference1_dir();
+  copy_shaders(reference, dir / "alice");  // correct
+  // bob: the phong shaders of a known mistake, packed as a .tar.gz of sheet1/.
+  const fs::path bob = dir / ".bob-staging/sheet1";
+  copy_shaders(reference, bob);
+  copy_shaders(reference / "mistakes/phong/not-renormalised", bob);
+  ASSERT_EQ(std::system(("tar -czf '" + (dir / "bob.tar.gz").string() + "' -C '" +
+                         (dir / ".bob-staging").string() + "' sheet1")
+                            .c_str()),
+            0);
+  fs::remove_all(dir / ".bob-staging");
+  copy_shaders(reference, dir / "carol");  // gamma does not compile
+  std::ofstream(dir / "carol/gamma.frag") << "#version 330 core\nvoid main() { oops }\n";
+  fs::create_directories(dir / "dave");  // submitted nothing
+  copy_shaders(reference, dir / "eve");  // phong never ends
+  std::string frag = read_text(reference / "phong.frag");
+  frag.replace(frag.find("    fragColor = vec4(color, 1.0);"), 33,
+               "    float k = 0.0;\n"
+               "    while (uShininess > 0.0) { k += 1.0; if (k < -1.0) break; }\n"
+               "    fragColor = vec4(color + k, 1.0);");
+  std::ofstream(dir / "eve/phong.frag") << frag;
+  copy_shaders(reference, dir / "Doe_Frank_fdoe_sheet1");  // an LMS download's name
+}
+
+std::string grade_args(const fs::path& submissions, const fs::path& out,
+                       const std::string& extra = "") {
+  return "grade '" + submissions.string() + "' --public-only --jobs 2 --time-limit 5 --out '" +
+         out.string() + "' " + extra;
+}
+
+// The rows of a CSV by their first field.
+std::map<std::string, std::string> rows(const std::string& csv) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) out[line.substr(0, line.find(','))] = line;
+  return out;
+}
+
+class GradeCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    batch_ = new TempDir;
+    out_ = new TempDir;
+    make_batch(batch_->path());
+    first_ = new CommandResult(run_shadergrade(grade_args(batch_->path(), out_->path())));
+  }
+  static void TearDownTestSuite() {
+    delete first_;
+    delete out_;
+    delete batch_;
+  }
+  static TempDir* batch_;
+  static TempDir* out_;
+  static CommandResult* first_;
+};
+TempDir* GradeCommand::batch_ = nullptr;
+TempDir* GradeCommand::out_ = nullptr;
+CommandResult* GradeCommand::first_ = nullptr;
+
+TEST_F(GradeCommand, GivesEveryStudentTheirVerdicts) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const auto book = rows(read_text(out_->path() / "gradebook.csv"));
+  EXPECT_EQ(book.at("ID number"), "ID number,gouraud,phong,normalmap,gamma,total");
+  EXPECT_EQ(book.at("alice"), "alice,10.00,10.00,10.00,10.00,40.00");
+  EXPECT_EQ(book.at("fdoe"), "fdoe,10.00,10.00,10.00,10.00,40.00");
+  EXPECT_EQ(book.at("carol"), "carol,10.00,10.00,10.00,0.00,30.00");
+  EXPECT_EQ(book.at("dave"), "dave,0.00,0.00,0.00,0.00,0.00");
+  EXPECT_EQ(book.at("eve"), "eve,10.00,0.00,10.00,10.00,30.00");
+  ASSERT_EQ(book.count("bob"), 1u);
+  EXPECT_EQ(book.at("bob").rfind("bob,10.00,", 0), 0u) << book.at("bob");
+  EXPECT_EQ(book.size(), 7u);  // the header and six students
+
+  const std::string tasks = read_text(out_->path() / "tasks.csv");
+  EXPECT_NE(tasks.find("eve,phong,timeout,0.00,10.00"), std::string::npos) << tasks;
+  EXPECT_NE(tasks.find("carol,gamma,error,0.00,10.00"), std::string::npos) << tasks;
+  EXPECT_NE(tasks.find("dave,phong,error"), std::string::npos) << tasks;
+  EXPECT_NE(tasks.find(",not-renormalised,"), std::string::npos) << tasks;
+}
+
+TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
+  for (const char* id : {"alice", "bob", "carol", "eve"}) {
+    const fs::path dir = out_->path() / "students" / id;
+    EXPECT_TRUE(fs::exists(dir / "results.json")) << id;
+    EXPECT_TRUE(fs::exists(dir / "feedback.txt")) << id;
+  }
+  EXPECT_TRUE(fs::exists(out_->path() / "students/bob/phong/knot-diff.png"));
+  EXPECT_NE(read_text(out_->path() / "students/carol/feedback.txt").find("gamma.frag:2"),
+            std::string::npos);
+}
+
+TEST_F(GradeCommand, ASecondRunTakesEveryResultFromTheJournal) {
+  const std::string before = read_text(out_->path() / "gradebook.csv");
+  CommandResult again = run_shadergrade(grade_args(batch_->path(), out_->path()));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("graded 0 submissions, 6 from the journal"), std::string::npos)
+      << again.output;
+  EXPECT_EQ(read_text(out_->path() / "gradebook.csv"), before);
+}
+
+TEST_F(GradeCommand, AKilledRunResumesToTheSameGradebook) {
+  TempDir out;
+  // Killed (SIGKILL, its whole process group) part-way through the batch.
+  std::vector<std::string> argv = {SHADERGRADE_BINARY, "grade",  batch_->path().string(),
+                                   "--public-only",    "--jobs", "2",
+                                   "--time-limit",     "5",      "--out",
+                                   out.path().string()};
+  ChildLimits limits;
+  limits.wall_seconds = 4;
+  const ChildOutcome killed = run_child(argv, limits);
+  ASSERT_TRUE(killed.killed_for_time) << killed.output;
+  CommandResult resumed = run_shadergrade(grade_args(batch_->path(), out.path()));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_text(out.path() / "gradebook.csv"), read_text(out_->path() / "gradebook.csv"));
+  EXPECT_EQ(read_text(out.path() / "tasks.csv"), read_text(out_->path() / "tasks.csv"));
+}
+
+TEST_F(GradeCommand, ShardsTogetherGradeEveryoneOnceAndMergeToOneRun) {
+  TempDir one, two;
+  ASSERT_EQ(run_shadergrade(grade_args(batch_->path(), one.path(), "--shard 1/2")).exit_code, 0);
+  ASSERT_EQ(run_shadergrade(grade_args(batch_->path(), two.path(), "--shard 2/2")).exit_code, 0);
+  auto a = rows(read_text(one.path() / "gradebook.csv"));
+  auto b = rows(read_text(two.path() / "gradebook.csv"));
+  const auto all = rows(read_text(out_->path() / "gradebook.csv"));
+  EXPECT_EQ(a.size() + b.size(), all.size() + 1);  // both have a header
+  for (const auto& [id, row] : all) {
+    const bool in_a = a.count(id) > 0, in_b = b.count(id) > 0;
+    if (id == "ID number") continue;
+    EXPECT_NE(in_a, in_b) << id;
+    EXPECT_EQ(in_a ? a.at(id) : b.at(id), row);
+  }
+  TempDir merged;
+  CommandResult merge =
+      run_shadergrade("merge '" + one.path().string() + "' '" + two.path().string() +
+                      "' --public-only --out '" + merged.path().string() + "'");
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_EQ(read_text(merged.path() / "gradebook.csv"), read_text(out_->path() / "gradebook.csv"));
+  EXPECT_EQ(read_text(merged.path() / "tasks.csv"), read_text(out_->path() / "tasks.csv"));
+}
+
+}  // namespace
+}  // namespace sg::e2e
