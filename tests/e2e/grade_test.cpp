@@ -120,6 +120,31 @@ TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
             std::string::npos);
 }
 
+TEST_F(GradeCommand, WritesASummaryForTheTutor) {
+  const std::string html = read_text(out_->path() / "summary.html");
+  EXPECT_NE(html.find("6 submissions graded"), std::string::npos);
+  EXPECT_NE(html.find("phong/not-renormalised"), std::string::npos) << html;
+  EXPECT_NE(html.find("Slowest submissions"), std::string::npos);
+}
+
+TEST_F(GradeCommand, ARegradeWithDiffListsWhoMovedAndWhy) {
+  // alice resubmits with a mistake in phong; everyone else is unchanged and
+  // comes from the journal of the copied output.
+  TempDir batch, out;
+  fs::copy(batch_->path(), batch.path(), fs::copy_options::recursive);
+  fs::copy(out_->path(), out.path(), fs::copy_options::recursive);
+  copy_shaders(reference1_dir() / "mistakes/phong/light-reversed", batch.path() / "alice");
+  CommandResult r = run_shadergrade(grade_args(batch.path(), out.path()) + " --diff '" +
+                                    out_->path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("graded 1 submissions, 5 from the journal"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("1 students changed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("alice: 40.00 -> "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  phong: pass 10.00 -> fail"), std::string::npos) << r.output;
+  EXPECT_NE(read_text(out.path() / "diff.txt").find("alice"), std::string::npos);
+}
+
 TEST_F(GradeCommand, ASecondRunTakesEveryResultFromTheJournal) {
   const std::string before = read_text(out_->path() / "gradebook.csv");
   CommandResult again = run_shadergrade(grade_args(batch_->path(), out_->path()));

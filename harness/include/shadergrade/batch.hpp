@@ -100,6 +100,24 @@ std::string gradebook_csv(const std::vector<StudentGrade>& grades,
 // scenes and the diagnosed mistakes.
 std::string task_details_csv(const std::vector<StudentGrade>& grades);
 
+// summary.html: the score distribution, the pass rate and verdicts per
+// task with the scenes that fail most, the most frequent diagnosed
+// mistakes, and the slowest submissions.
+std::string summary_html(const std::vector<StudentGrade>& grades,
+                         const std::vector<std::string>& task_ids,
+                         const std::map<std::string, double>& task_points,
+                         const std::string& title);
+
+// The newest entry of every student in a journal, whatever sheet it was
+// graded with (for comparing a regrade with an earlier run).
+std::vector<StudentGrade> read_journal(const std::filesystem::path& file);
+
+// What moved between two runs: every student whose points or verdicts
+// changed, with the tasks, their verdicts before and after, and the scenes
+// that now fail or pass; new and vanished students too. Starts with the count.
+std::string grade_diff(const std::vector<StudentGrade>& before,
+                       const std::vector<StudentGrade>& after);
+
 // A CSV field, quoted when it needs to be.
 std::string csv_field(const std::string& text);
 
@@ -123,6 +141,7 @@ struct BatchOptions {
   std::map<std::string, double> task_points;  // their points
   std::string sheet_key;                      // what the journal keys results by
   std::string id_column = "ID number";
+  std::string title = "Grades";  // of summary.html
   // The reference solutions: graded once before the batch, so that their
   // renders are in the shared cache before any student needs them (and a
   // broken reference stops the batch instead of failing everyone).

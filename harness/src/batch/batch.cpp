@@ -297,6 +297,9 @@ BatchResult grade_batch(const BatchOptions& options,
                             {gradebook_csv(result.grades, options.task_ids, options.id_column)}));
   result.diagnostics.append(
       write_file_atomically(options.out / "tasks.csv", {task_details_csv(result.grades)}));
+  result.diagnostics.append(write_file_atomically(
+      options.out / "summary.html",
+      {summary_html(result.grades, options.task_ids, options.task_points, options.title)}));
   return result;
 }
 
@@ -336,6 +339,9 @@ BatchResult merge_batches(const std::vector<fs::path>& shard_outs, const BatchOp
                             {gradebook_csv(result.grades, options.task_ids, options.id_column)}));
   result.diagnostics.append(
       write_file_atomically(options.out / "tasks.csv", {task_details_csv(result.grades)}));
+  result.diagnostics.append(write_file_atomically(
+      options.out / "summary.html",
+      {summary_html(result.grades, options.task_ids, options.task_points, options.title)}));
   return result;
 }
 

@@ -122,3 +122,40 @@ TEST(Journal, RoundTripsAGrade) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(GradeDiff, ListsWhoChangedAndWhy) {
+  StudentGrade adam = sample("adam", 2.5), zoe = sample("zoe", 10);
+  StudentGrade adam_after = adam;
+  adam_after.tasks[1] = {"phong", "pass", 10, 10, {}, {}, ""};
+  StudentGrade new_one = sample("mia", 10);
+  const std::string diff = grade_diff({adam, zoe}, {adam_after, zoe, new_one});
+  EXPECT_NE(diff.find("2 students changed"), std::string::npos) << diff;
+  EXPECT_NE(diff.find("adam: 12.50 -> 20.00\n  phong: fail 2.50 -> pass 10.00; now passing knot, "
+                      "sphere-scaled"),
+            std::string::npos)
+      << diff;
+  EXPECT_NE(diff.find("mia: new, 20.00"), std::string::npos) << diff;
+  EXPECT_EQ(diff.find("zoe"), std::string::npos) << diff;
+}
+
+TEST(Summary, ShowsScoresPassRatesMistakesAndTheSlowest) {
+  StudentGrade slow = sample("adam", 2.5);
+  slow.seconds = 9.5;
+  StudentGrade zoe = sample("zoe", 10);
+  zoe.tasks[1].failing_scenes.clear();  // she passes
+  zoe.tasks[1].mistakes.clear();
+  const std::string html = summary_html({slow, zoe}, {"gouraud", "phong"},
+                                        {{"gouraud", 10}, {"phong", 10}}, "Sheet <1>");
+  EXPECT_NE(html.find("<title>Sheet &lt;1&gt;</title>"), std::string::npos);
+  EXPECT_NE(html.find("2 submissions graded"), std::string::npos);
+  EXPECT_NE(html.find("phong/not-renormalised"), std::string::npos);
+  EXPECT_NE(html.find("knot (1)"), std::string::npos);
+  EXPECT_NE(html.find("<td>adam</td><td class=num>9.5</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("50%"), std::string::npos);  // phong's pass rate
+}
+
+}  // namespace
+}  // namespace sg

@@ -207,3 +207,77 @@ std::string task_details_csv(const std::vector<StudentGrade>& grades) {
 }
 
 }  // namespace sg
+
+namespace sg {
+
+std::vector<StudentGrade> read_journal(const fs::path& file) {
+  std::map<std::string, StudentGrade> newest;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("grade")) continue;
+    StudentGrade g = student_grade_from_json(j["grade"]);
+    newest[g.id] = std::move(g);
+  }
+  std::vector<StudentGrade> out;
+  for (auto& [id, g] : newest) out.push_back(std::move(g));
+  return out;
+}
+
+std::string grade_diff(const std::vector<StudentGrade>& before,
+                       const std::vector<StudentGrade>& after) {
+  std::map<std::string, const StudentGrade*> old_by_id;
+  for (const auto& g : before) old_by_id[g.id] = &g;
+  std::string out;
+  int changed = 0;
+  auto points = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return std::string(buf);
+  };
+  for (const StudentGrade* g : sorted(after)) {
+    auto it = old_by_id.find(g->id);
+    if (it == old_by_id.end()) {
+      out += g->id + ": new, " + points(g->total()) + "\n";
+      ++changed;
+      continue;
+    }
+    const StudentGrade& old = *it->second;
+    std::string why;
+    for (const auto& t : g->tasks) {
+      const TaskGrade* o = nullptr;
+      for (const auto& ot : old.tasks)
+        if (ot.task == t.task) o = &ot;
+      if (o && o->points == t.points && o->verdict == t.verdict) continue;
+      why += "  " + t.task + ": " + (o ? o->verdict + " " + points(o->points) : "absent") + " -> " +
+             t.verdict + " " + points(t.points);
+      if (o) {
+        std::vector<std::string> now_failing, now_passing;
+        for (const auto& s : t.failing_scenes)
+          if (std::find(o->failing_scenes.begin(), o->failing_scenes.end(), s) ==
+              o->failing_scenes.end())
+            now_failing.push_back(s);
+        for (const auto& s : o->failing_scenes)
+          if (std::find(t.failing_scenes.begin(), t.failing_scenes.end(), s) ==
+              t.failing_scenes.end())
+            now_passing.push_back(s);
+        if (!now_failing.empty()) why += "; now failing " + join(now_failing, ", ");
+        if (!now_passing.empty()) why += "; now passing " + join(now_passing, ", ");
+      }
+      why += "\n";
+    }
+    if (why.empty()) continue;
+    ++changed;
+    out += g->id + ": " + points(old.total()) + " -> " + points(g->total()) + "\n" + why;
+  }
+  for (const auto& g : before) {
+    if (std::none_of(after.begin(), after.end(), [&](const auto& a) { return a.id == g.id; })) {
+      out += g.id + ": no longer in the submissions (was " + points(g.total()) + ")\n";
+      ++changed;
+    }
+  }
+  return std::to_string(changed) + " students changed\n" + out;
+}
+
+}  // namespace sg

@@ -28,6 +28,7 @@ struct GradeOptions {
   std::string shard = "1/1";
   std::string id_column = "ID number";
   bool public_only = false;
+  std::string diff;  // an earlier run's --out folder
 };
 
 // The running binary, so that children grade with exactly this build.
@@ -63,6 +64,7 @@ bool prepare_batch(const CommonOptions& common, bool public_only, BatchOptions& 
   }
   options.sheet = fs::absolute(spec);
   options.reference_dir = sheet->reference_dir;
+  options.title = sheet->title;
   options.program = self_path();
   options.task_time_limit = common.time_limit;
   for (const auto& t : sheet->tasks) {
@@ -120,6 +122,19 @@ int run_grade(const GradeOptions& opt) {
     }
   });
   print_diagnostics(result.diagnostics);
+  if (!opt.diff.empty()) {
+    const fs::path old_journal = fs::path(opt.diff) / "journal.jsonl";
+    std::error_code ec;
+    if (!fs::is_regular_file(old_journal, ec)) {
+      std::cerr << "error: " << display_path(old_journal)
+                << ": no journal here to compare with (--diff wants an earlier --out folder)\n";
+      return kExitSetup;
+    }
+    const std::string diff = grade_diff(read_journal(old_journal), result.grades);
+    std::cout << "compared with " << display_path(opt.diff) << ": " << diff;
+    Diagnostics d = write_file_atomically(fs::path(opt.out) / "diff.txt", {diff});
+    print_diagnostics(d);
+  }
   std::cout << "graded " << result.graded << " submissions";
   if (result.from_journal > 0) std::cout << ", " << result.from_journal << " from the journal";
   std::cout << "; gradebook " << display_path(fs::path(opt.out) / "gradebook.csv") << "\n";
@@ -189,6 +204,9 @@ Command add_grade_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--public-only", opt->public_only,
                 "grade with the public scenes only, not those of grading/<sheet>.toml");
+  cmd->add_option("--diff", opt->diff,
+                  "an earlier run's --out folder: list the students whose grade changed, and "
+                  "why (also written to OUT/diff.txt)");
   return {cmd, [opt] { return run_grade(*opt); }};
 }
 
