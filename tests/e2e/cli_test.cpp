@@ -226,11 +226,11 @@ TEST(BakedReferences, AreUsedWhenTheSolutionsAreAbsent) {
   fs::copy_file(reference1_dir() / "mistakes/mistakes.toml", kit.path() / "mistakes/mistakes.toml");
   edit_spec(kit.path() / "exercises/sheet1", kMistakesLine,
             "mistakes = \"../../mistakes/mistakes.toml\"");
-  CommandResult mistaken = run_shadergrade(
-      "check --color never --task normalmap --sheet '" +
-      (kit.path() / "exercises/sheet1").string() +
-      "' --student reference/sheet1/mistakes/normalmap/green-flipped --out '" +
-      out.path().string() + "'");
+  CommandResult mistaken =
+      run_shadergrade("check --color never --task normalmap --sheet '" +
+                      (kit.path() / "exercises/sheet1").string() +
+                      "' --student reference/sheet1/mistakes/normalmap/green-flipped --out '" +
+                      out.path().string() + "'");
   EXPECT_EQ(mistaken.exit_code, 1) << mistaken.output;
   EXPECT_NE(mistaken.output.find("the green (y) component of the tangent-space normal is negated"),
             std::string::npos)
@@ -290,6 +290,30 @@ TEST(CompareCommand, AMissingFileIsNamed) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nothing-here.png: error: image file not found"), std::string::npos)
       << r.output;
+}
+
+}  // namespace
+}  // namespace sg::e2e
+
+namespace sg::e2e {
+namespace {
+
+TEST(CheckCommand, ConcealedHiddenScenesKeepTheirNamesOnlyInTheGradesFile) {
+  TempDir out;
+  CommandResult r = run_shadergrade(
+      "check --sheet grading/sheet1.toml --task phong --conceal-hidden --color never "
+      "--student reference/sheet1/mistakes/phong/light-reversed --out '" +
+      out.path().string() + "' --json '" + (out.path() / "results.json").string() + "' --grades '" +
+      (out.path() / "grades.json").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL hidden-1 (a hidden scene)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("hidden-sphere-warm"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(out.path() / "results.json").find("hidden-sphere-warm"), std::string::npos);
+  EXPECT_NE(read_text(out.path() / "grades.json").find("hidden-sphere-warm"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out.path() / "phong/knot-diff.png"));
+  for (const auto& entry : fs::directory_iterator(out.path() / "phong")) {
+    EXPECT_EQ(entry.path().filename().string().find("hidden"), std::string::npos) << entry.path();
+  }
 }
 
 }  // namespace

@@ -103,6 +103,10 @@ struct GraderOptions {
   bool prefer_baked = false;
   // Match failing renders against the sheet's known mistakes.
   bool diagnose = true;
+  // Keep the images and FLIP maps of passing scenes in the result. Without
+  // them (when no images of passing scenes are written) a check of many
+  // scenes holds and touches far less memory.
+  bool keep_passing_images = true;
 };
 
 // Where a task's reference image comes from: the solution shaders (rendered

@@ -64,6 +64,7 @@ class Grading {
                                      (out / "grades.json").string(),
                                      "--color",
                                      "never",
+                                     "--conceal-hidden",
                                      "--threads",
                                      "1",
                                      "--time-limit",

@@ -30,7 +30,22 @@ struct CheckOptions {
   bool baked = false;
   bool no_cache = false;
   double task_time_limit = 0;
+  bool conceal_hidden = false;
 };
+
+// Hidden scenes as a student may see them: numbered, without description
+// and without images, so that feedback handed back does not give them away.
+void conceal_hidden_scenes(CheckResult& result) {
+  for (auto& task : result.tasks) {
+    int n = 0;
+    for (auto& scene : task.scenes) {
+      if (!scene.hidden) continue;
+      scene.scene_id = "hidden-" + std::to_string(++n);
+      scene.description = "a hidden scene";
+      scene.reference.reset();  // write_scene_images then leaves it out
+    }
+  }
+}
 
 int run_check(const CheckOptions& opt) {
   auto sheet = load_sheet(opt.common.sheet);
@@ -46,6 +61,7 @@ int run_check(const CheckOptions& opt) {
   options.prefer_baked = opt.baked;
   // A tutor's grading file adds hidden scenes; grading with it means them.
   options.include_hidden = !sheet->grading_file.empty();
+  options.keep_passing_images = opt.images == "all";
   if (!opt.no_cache)
     options.cache_dir = opt.cache.empty() ? fs::path(opt.out) / ".cache" : fs::path(opt.cache);
   Grader grader(sheet.value(), options);
@@ -58,6 +74,11 @@ int run_check(const CheckOptions& opt) {
     print_diagnostics(result.diagnostics);
     return kExitSetup;
   }
+
+  // The machine-readable result names every scene, for the tutor; what
+  // follows may conceal the hidden ones.
+  nlohmann::json grades = check_result_json(result);
+  if (opt.conceal_hidden) conceal_hidden_scenes(result);
 
   ImageIndex images;
   const ImagePolicy policy = opt.images == "all"    ? ImagePolicy::all
@@ -89,7 +110,6 @@ int run_check(const CheckOptions& opt) {
   }
   if (!opt.grades.empty()) {
     // The phases' seconds too: a batch benchmark sums them over the students.
-    nlohmann::json grades = check_result_json(result);
     const PhaseTimes& t = grader.times();
     grades["times"] = {{"setup", t.backend_setup}, {"validate", t.validate},
                        {"compile", t.compile},     {"render", t.render},
@@ -133,6 +153,9 @@ Command add_check_command(CLI::App& app) {
   cmd->add_option("--cache", opt->cache,
                   "folder for cached reference renders (default: OUT/.cache)");
   cmd->add_flag("--no-cache", opt->no_cache, "render the references afresh");
+  cmd->add_flag("--conceal-hidden", opt->conceal_hidden,
+                "name hidden scenes hidden-1, hidden-2, ... without description or images in "
+                "the report, results.json and the images (for feedback handed back)");
   cmd->add_option("--task-time-limit", opt->task_time_limit,
                   "seconds one whole task may take before the run is stopped (0: no limit)")
       ->capture_default_str()

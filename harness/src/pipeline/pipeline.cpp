@@ -720,6 +720,12 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
       s.passed = s.comparison.passed();
       if (!s.passed && options_.diagnose)
         s.mistake = diagnose(task, *scene, s.student, s.comparison);
+      if (s.passed && !options_.keep_passing_images) {
+        s.student = Image();
+        s.reference.reset();
+        s.comparison.flip = FloatMap();
+        s.comparison.excused = {};
+      }
     }
     result.scenes.push_back(std::move(s));
   }
