@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     auto j = nlohmann::json::parse(line)["grade"];
     peak_rss = std::max(peak_rss, j.value("max_rss_kb", 0L));
     ++graded;
-    auto text = sg::read_file(root / "grades/students" / j.value("id", "") / "grades.json");
+    auto text = sg::read_file(root / "grades/grades" / (j.value("id", "") + ".json"));
     if (!text) continue;
     auto g = nlohmann::json::parse(*text, nullptr, false);
     if (g.is_discarded() || !g.contains("times")) continue;

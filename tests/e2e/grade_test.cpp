@@ -114,6 +114,9 @@ TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
     const fs::path dir = out_->path() / "students" / id;
     EXPECT_TRUE(fs::exists(dir / "results.json")) << id;
     EXPECT_TRUE(fs::exists(dir / "feedback.txt")) << id;
+    // The tutor's full result names hidden scenes: it stays out of the folder.
+    EXPECT_FALSE(fs::exists(dir / "grades.json")) << id;
+    EXPECT_TRUE(fs::exists(out_->path() / "grades" / (std::string(id) + ".json"))) << id;
   }
   EXPECT_TRUE(fs::exists(out_->path() / "students/bob/phong/knot-diff.png"));
   EXPECT_NE(read_text(out_->path() / "students/carol/feedback.txt").find("gamma.frag:2"),

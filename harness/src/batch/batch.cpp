@@ -46,6 +46,14 @@ class Grading {
  public:
   explicit Grading(const BatchOptions& options) : options_(options) {}
 
+  // The full result of a student's check, hidden scenes named: the
+  // tutor's, so it lies beside the students' folders, not in one.
+  fs::path grades_file(const fs::path& student_out) const {
+    std::error_code ec;
+    fs::create_directories(options_.out / "grades", ec);
+    return options_.out / "grades" / (student_out.filename().string() + ".json");
+  }
+
   std::vector<std::string> check_arguments(const fs::path& student, const fs::path& out,
                                            const std::string& task) const {
     std::vector<std::string> argv = {options_.program,
@@ -61,7 +69,7 @@ class Grading {
                                      "--json",
                                      (out / "results.json").string(),
                                      "--grades",
-                                     (out / "grades.json").string(),
+                                     grades_file(out).string(),
                                      "--color",
                                      "never",
                                      "--conceal-hidden",
@@ -93,7 +101,7 @@ class Grading {
   bool grade_all(const fs::path& student, const fs::path& out, StudentGrade& grade,
                  std::vector<TaskGrade>& timed_out) const {
     std::error_code ec;
-    fs::remove(out / "grades.json", ec);
+    fs::remove(grades_file(out), ec);
     const ChildOutcome o = run_child(check_arguments(student, out, ""),
                                      limits(static_cast<int>(options_.task_ids.size())));
     grade.seconds += o.seconds;
@@ -115,7 +123,7 @@ class Grading {
         (o.exit_code != 0 && o.exit_code != 1)) {
       return false;
     }
-    auto text = read_file(out / "grades.json");
+    auto text = read_file(grades_file(out));
     if (!text) return false;
     auto j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_discarded()) return false;
@@ -138,7 +146,7 @@ class Grading {
         continue;
       }
       std::error_code ec;
-      fs::remove(out / "grades.json", ec);
+      fs::remove(grades_file(out), ec);
       const ChildOutcome o = run_child(check_arguments(student, out, task), limits(1));
       grade.seconds += o.seconds;
       grade.max_rss_kb = std::max(grade.max_rss_kb, o.max_rss_kb);
@@ -157,7 +165,7 @@ class Grading {
         t.verdict = "crash";
         t.message =
             "the grader " + describe_signal(o.signal) + " on this task: " + tail(o.output, 3);
-      } else if (auto text = read_file(out / "grades.json")) {
+      } else if (auto text = read_file(grades_file(out))) {
         auto j = nlohmann::json::parse(*text, nullptr, false);
         auto tasks = j.is_discarded() ? std::vector<TaskGrade>() : task_grades_from_check(j);
         if (tasks.size() == 1) {
