@@ -61,25 +61,5 @@ TEST_P(HiddenReference, PassesEveryHiddenScene) {
 INSTANTIATE_TEST_SUITE_P(Sheet1, HiddenReference,
                          ::testing::Values("gouraud", "phong", "normalmap", "gamma"));
 
-TEST(HiddenScenes, ReferenceRendersFillTheFrame) {
-  // A hidden scene that renders mostly black (the object off screen, the
-  // light behind it) would let a wrong shader pass; like the public scenes,
-  // each must light a tenth of the frame.
-  Grader& grader = grading1_grader();
-  for (const auto& task : grader.sheet().tasks) {
-    for (const SceneSpec* scene : grader.scenes_of(task)) {
-      if (!scene->hidden) continue;
-      auto reference = grader.reference(task, *scene);
-      ASSERT_TRUE(reference.ok()) << reference.diagnostics().to_string();
-      const Image& image = *reference->image;
-      int lit = 0;
-      for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-          if (image.pixel(x, y)[0] + image.pixel(x, y)[1] + image.pixel(x, y)[2] > 0.3f) ++lit;
-      EXPECT_GT(lit, image.width * image.height / 10) << task.id << "/" << scene->id;
-    }
-  }
-}
-
 }  // namespace
 }  // namespace sg::e2e

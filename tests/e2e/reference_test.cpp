@@ -29,8 +29,9 @@ INSTANTIATE_TEST_SUITE_P(Sheet1, ReferenceSolution,
 
 TEST(ReferenceRenders, AreNotBlank) {
   // A scene that renders black (camera looking away, light behind) would let
-  // every mistake pass; each reference image must show lit pixels.
-  Grader& grader = sheet1_grader();
+  // every mistake pass; each reference image, public and hidden, must show
+  // lit pixels over a tenth of the frame.
+  Grader& grader = grading1_grader();
   for (const auto& task : grader.sheet().tasks) {
     for (const SceneSpec* scene : grader.scenes_of(task)) {
       auto reference = grader.reference(task, *scene);

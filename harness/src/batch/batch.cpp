@@ -200,6 +200,18 @@ class Grading {
   const BatchOptions& options_;
 };
 
+// gradebook.csv, tasks.csv and summary.html from the grades of a run.
+void write_outputs(const BatchOptions& options, BatchResult& result) {
+  result.diagnostics.append(
+      write_file_atomically(options.out / "gradebook.csv",
+                            {gradebook_csv(result.grades, options.task_ids, options.id_column)}));
+  result.diagnostics.append(
+      write_file_atomically(options.out / "tasks.csv", {task_details_csv(result.grades)}));
+  result.diagnostics.append(write_file_atomically(
+      options.out / "summary.html",
+      {summary_html(result.grades, options.task_ids, options.task_points, options.title)}));
+}
+
 }  // namespace
 
 BatchResult grade_batch(const BatchOptions& options,
@@ -301,14 +313,7 @@ BatchResult grade_batch(const BatchOptions& options,
   for (auto& t : workers) t.join();
 
   result.grades = grades;  // already in id order: discovery sorts
-  result.diagnostics.append(
-      write_file_atomically(options.out / "gradebook.csv",
-                            {gradebook_csv(result.grades, options.task_ids, options.id_column)}));
-  result.diagnostics.append(
-      write_file_atomically(options.out / "tasks.csv", {task_details_csv(result.grades)}));
-  result.diagnostics.append(write_file_atomically(
-      options.out / "summary.html",
-      {summary_html(result.grades, options.task_ids, options.task_points, options.title)}));
+  write_outputs(options, result);
   return result;
 }
 
@@ -343,14 +348,7 @@ BatchResult merge_batches(const std::vector<fs::path>& shard_outs, const BatchOp
   result.from_journal = static_cast<int>(result.grades.size());
   std::error_code ec;
   fs::create_directories(options.out, ec);
-  result.diagnostics.append(
-      write_file_atomically(options.out / "gradebook.csv",
-                            {gradebook_csv(result.grades, options.task_ids, options.id_column)}));
-  result.diagnostics.append(
-      write_file_atomically(options.out / "tasks.csv", {task_details_csv(result.grades)}));
-  result.diagnostics.append(write_file_atomically(
-      options.out / "summary.html",
-      {summary_html(result.grades, options.task_ids, options.task_points, options.title)}));
+  write_outputs(options, result);
   return result;
 }
 
