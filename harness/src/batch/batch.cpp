@@ -285,7 +285,8 @@ BatchResult grade_batch(const BatchOptions& options,
         reused = earlier != nullptr;
         if (!reused) {
           const fs::path out = options.out / "students" / s.id;
-          fs::create_directories(out, ec);
+          std::error_code created;  // this thread's own: `ec` belongs to the caller
+          fs::create_directories(out, created);
           std::vector<TaskGrade> timed_out;
           if (!grading.grade_all(*folder, out, grade, timed_out)) {
             grading.grade_each(*folder, out, grade, timed_out);
