@@ -52,6 +52,10 @@ Result<std::vector<Submission>> discover_submissions(const std::filesystem::path
 // and an empty id becomes "-".
 std::string submission_id(const std::string& entry_name);
 
+// The kind of archive a file name ends in (.zip, .tar.gz, .tgz; any case),
+// or folder when it names no archive.
+Submission::Kind kind_of_name(const std::string& file_name);
+
 // Bounds on what one archive may unpack to, so that a zip bomb or a
 // mistakenly uploaded home folder cannot fill the disk or take the night.
 struct UnpackLimits {
@@ -61,7 +65,10 @@ struct UnpackLimits {
 };
 
 // The folder that holds the submission's files.
-//  - A folder submission is its own folder, returned as is (nothing copied).
+//  - A folder submission is its own folder, returned as is (nothing copied),
+//    unless it holds nothing but one archive (besides hidden entries): then
+//    it is that archive. Moodle's "download submissions in folders" puts the
+//    file a student uploaded, often a .zip, alone in the student's folder.
 //  - An archive is extracted with libarchive into `work_dir/<id>/`, replacing
 //    whatever an earlier run left there, so a resubmission never mixes with
 //    its predecessor. Entries with an absolute path or a ".." component,

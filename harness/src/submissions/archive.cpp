@@ -272,6 +272,17 @@ Result<fs::path> unpack_submission(const Submission& s, const fs::path& work_dir
     if (!fs::is_directory(s.source, ec)) {
       return single_error(s.source.string(), 0, "submission folder not found");
     }
+    // A folder with nothing in it but one archive is that archive.
+    std::vector<fs::path> entries;
+    for (const auto& entry : fs::directory_iterator(s.source, ec)) {
+      if (entry.path().filename().string().rfind('.', 0) != 0) entries.push_back(entry.path());
+    }
+    if (entries.size() == 1 && fs::is_regular_file(entries.front(), ec)) {
+      const Submission::Kind kind = kind_of_name(entries.front().filename().string());
+      if (kind != Submission::Kind::folder) {
+        return unpack_submission({s.id, entries.front(), kind, s.name}, work_dir, limits);
+      }
+    }
     return s.source;
   }
   // The id names a folder below work_dir that is removed first: an id that

@@ -93,6 +93,11 @@ std::string safe_id(std::string_view raw) {
 
 }  // namespace
 
+Submission::Kind kind_of_name(const std::string& file_name) {
+  const auto suffix = archive_suffix(file_name);
+  return suffix ? suffix->kind : Submission::Kind::folder;
+}
+
 std::string submission_id(const std::string& entry_name) {
   std::string_view name(entry_name);
   if (const auto suffix = archive_suffix(name)) name.remove_suffix(suffix->suffix.size());

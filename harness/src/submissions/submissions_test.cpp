@@ -385,6 +385,27 @@ TEST(SubmissionUnpack, AFolderIsReturnedAsIsWithoutACopy) {
   EXPECT_FALSE(fs::exists(t.path() / "work"));
 }
 
+TEST(SubmissionUnpack, AFolderHoldingOnlyAnArchiveIsThatArchive) {
+  // Moodle's "download submissions in folders": the uploaded zip alone in a folder.
+  TempDir t;
+  fs::create_directories(t.path() / "batch/Jane Doe_12345_assignsubmission_file_");
+  const fs::path dir = t.path() / "batch/Jane Doe_12345_assignsubmission_file_";
+  write_archive(dir / "sheet1.zip", Submission::Kind::zip,
+                {folder("sheet1"), file("sheet1/phong.frag", "x")});
+  write(dir / ".DS_Store", "");  // hidden entries do not count
+  const Submission s{"12345", dir, Submission::Kind::folder, dir.filename().string()};
+  Result<fs::path> r = unpack_submission(s, t.path() / "work");
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  EXPECT_EQ(*r, t.path() / "work/12345/sheet1");
+  EXPECT_EQ(read_file(*r / "phong.frag"), "x");
+
+  // Beside a shader, the archive is just a file of the folder.
+  write(dir / "phong.vert", "y");
+  Result<fs::path> mixed = unpack_submission(s, t.path() / "work");
+  ASSERT_TRUE(mixed.ok());
+  EXPECT_EQ(*mixed, dir);
+}
+
 TEST(SubmissionUnpack, AMissingFolderIsAnError) {
   TempDir t;
   const Submission s{"alice", t.path() / "alice", Submission::Kind::folder, "alice"};
