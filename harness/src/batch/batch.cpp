@@ -47,10 +47,9 @@ class Grading {
   explicit Grading(const BatchOptions& options) : options_(options) {}
 
   // The full result of a student's check, hidden scenes named: the
-  // tutor's, so it lies beside the students' folders, not in one.
+  // tutor's, so it lies beside the students' folders, not in one. (The
+  // folder is made once, by grade_batch.)
   fs::path grades_file(const fs::path& student_out) const {
-    std::error_code ec;
-    fs::create_directories(options_.out / "grades", ec);
     return options_.out / "grades" / (student_out.filename().string() + ".json");
   }
 
@@ -230,6 +229,7 @@ BatchResult grade_batch(const BatchOptions& options,
 
   std::error_code ec;
   fs::create_directories(options.out / "students", ec);
+  fs::create_directories(options.out / "grades", ec);
   Grading grading(options);
   if (!options.reference_dir.empty() && fs::is_directory(options.reference_dir, ec)) {
     const fs::path out = options.out / ".reference-check";

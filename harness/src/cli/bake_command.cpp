@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "shadergrade/files.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/spec.hpp"
 
@@ -129,11 +128,10 @@ int run_bake(const BakeOptions& opt) {
     }
   }
   if (opt.mistakes) failures += bake_mistakes(grader, manifest);
-  Diagnostics d =
-      write_file_atomically(spec.baked_images_dir / "manifest.json", {manifest.dump(2) + "\n"});
-  print_diagnostics(d);
+  const bool written =
+      write_output(spec.baked_images_dir / "manifest.json", manifest.dump(2) + "\n");
   std::cout << "renderer: " << *renderer << "\n";
-  return failures == 0 && !d.has_errors() ? kExitPass : kExitSetup;
+  return failures == 0 && written ? kExitPass : kExitSetup;
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/calibrate.hpp"
-#include "shadergrade/files.hpp"
 #include "shadergrade/spec.hpp"
 
 namespace sg::cli {
@@ -97,9 +96,7 @@ int run_calibrate(const CalibrateOptions& opt) {
   for (const auto& d : problems) report += "  " + d.message + "\n";
   std::cout << report;
   if (!opt.report.empty()) {
-    Diagnostics written = write_file_atomically(opt.report, {report});
-    print_diagnostics(written);
-    if (written.has_errors()) return kExitSetup;
+    if (!write_output(opt.report, report)) return kExitSetup;
   }
   return problems.has_errors() ? kExitFail : kExitPass;
 }

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "shadergrade/files.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 
@@ -104,9 +103,7 @@ int run_check(const CheckOptions& opt) {
     auto json = gradescope_results(result, grader.sheet(), images);
     json["execution_time"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    Diagnostics d = write_file_atomically(opt.json, {json.dump(2) + "\n"});
-    print_diagnostics(d);
-    if (d.has_errors()) return kExitSetup;
+    if (!write_output(opt.json, json.dump(2) + "\n")) return kExitSetup;
   }
   if (!opt.grades.empty()) {
     // The phases' seconds too: a batch benchmark sums them over the students.
@@ -115,9 +112,7 @@ int run_check(const CheckOptions& opt) {
                        {"compile", t.compile},     {"render", t.render},
                        {"reference", t.reference}, {"compare", t.compare},
                        {"diagnose", t.diagnose}};
-    Diagnostics d = write_file_atomically(opt.grades, {grades.dump(2) + "\n"});
-    print_diagnostics(d);
-    if (d.has_errors()) return kExitSetup;
+    if (!write_output(opt.grades, grades.dump(2) + "\n")) return kExitSetup;
   }
   if (result.setup_failed()) return kExitSetup;
   return result.all_passed() ? kExitPass : kExitFail;

@@ -4,10 +4,18 @@
 
 #include <iostream>
 
+#include "shadergrade/files.hpp"
+
 namespace sg::cli {
 
 void print_diagnostics(const Diagnostics& diagnostics) {
   for (const auto& d : diagnostics) std::cerr << d.to_string() << "\n";
+}
+
+bool write_output(const std::filesystem::path& path, const std::string& text) {
+  const Diagnostics d = write_file_atomically(path, {text});
+  print_diagnostics(d);
+  return !d.has_errors();
 }
 
 bool use_color(const std::string& mode) {

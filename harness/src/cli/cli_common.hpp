@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -28,6 +29,10 @@ constexpr int kExitSetup = 2;
 constexpr int kExitTimeout = 3;
 
 void print_diagnostics(const Diagnostics& diagnostics);
+
+// Writes an output file atomically and prints what went wrong, if anything;
+// true when it was written.
+bool write_output(const std::filesystem::path& path, const std::string& text);
 
 // "auto" colours a terminal unless NO_COLOR is set.
 bool use_color(const std::string& mode);

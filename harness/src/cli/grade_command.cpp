@@ -9,7 +9,6 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/batch.hpp"
-#include "shadergrade/files.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/text.hpp"
 
@@ -132,8 +131,7 @@ int run_grade(const GradeOptions& opt) {
     }
     const std::string diff = grade_diff(read_journal(old_journal), result.grades);
     std::cout << "compared with " << display_path(opt.diff) << ": " << diff;
-    Diagnostics d = write_file_atomically(fs::path(opt.out) / "diff.txt", {diff});
-    print_diagnostics(d);
+    (void)write_output(fs::path(opt.out) / "diff.txt", diff);
   }
   std::cout << "graded " << result.graded << " submissions";
   if (result.from_journal > 0) std::cout << ", " << result.from_journal << " from the journal";
