@@ -12,10 +12,12 @@ all: build
 setup:
 	@scripts/setup.sh
 
-$(BUILD)/CMakeCache.txt:
+# Stamped by the generated Makefile, not the cache: a failed configure leaves a
+# cache behind but no Makefile, and the next run configures again.
+$(BUILD)/Makefile:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
-build: setup $(BUILD)/CMakeCache.txt
+build: setup $(BUILD)/Makefile
 	cmake --build $(BUILD) -j $(JOBS)
 
 check: build

@@ -9,6 +9,7 @@ packages=(
   cmake make g++ pkg-config
   libosmesa6-dev          # headless Mesa (llvmpipe, softpipe)
   glslang-dev             # GLSL validation
+  glslang-tools           # glslang's CMake config names glslangValidator; without it configuring fails
   libglm-dev
   libopenimageio-dev      # image files
   libtomlplusplus-dev     # sheet specs
@@ -20,8 +21,10 @@ packages=(
   libgtest-dev
   libbenchmark-dev
 )
+test_packages=(
+)
 if [[ ${1:-} == --test ]]; then
-  packages+=(glslang-tools)  # glslangValidator, compared against in tests
+  packages+=("${test_packages[@]}")
 fi
 
 missing=()
