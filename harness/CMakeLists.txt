@@ -49,7 +49,7 @@ set_target_properties(shadergrade_oiio PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   CXX_VISIBILITY_PRESET hidden)
 
-sg_module(image DEPS sg_core ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::OIIO)
+sg_module(image DEPS sg_core PkgConfig::PNG ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::OIIO)
 target_compile_definitions(sg_image PRIVATE
   SHADERGRADE_OIIO_PLUGIN="$<TARGET_FILE:shadergrade_oiio>")
 add_dependencies(sg_image shadergrade_oiio)

@@ -11,7 +11,8 @@ packages=(
   glslang-dev             # GLSL validation
   glslang-tools           # glslang's CMake config names glslangValidator; without it configuring fails
   libglm-dev
-  libopenimageio-dev      # image files
+  libopenimageio-dev      # image files of every format
+  libpng-dev              # PNG files, read and written in-process
   libtomlplusplus-dev     # sheet specs
   nlohmann-json3-dev
   libcli11-dev

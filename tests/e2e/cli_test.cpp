@@ -275,14 +275,24 @@ TEST(CompareCommand, IdenticalImagesAndAHeatMap) {
   EXPECT_TRUE(fs::exists(out.path() / "heat.png"));
 }
 
+// PNG is read in-process; every other format needs the OpenImageIO plugin.
 TEST(CompareCommand, AMissingImagePluginIsASetupErrorThatSaysSo) {
-  CommandResult r = run_shadergrade(
-      "compare exercises/sheet1/assets/albedo.png exercises/sheet1/assets/albedo.png",
-      "SHADERGRADE_OIIO_PLUGIN=/nonexistent/libshadergrade_oiio.so");
+  TempDir dir;
+  const std::string image = (dir.path() / "render.tga").string();
+  std::ofstream(image) << "a Targa file, as far as the name goes";
+  CommandResult r = run_shadergrade("compare " + image + " " + image,
+                                    "SHADERGRADE_OIIO_PLUGIN=/nonexistent/libshadergrade_oiio.so");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("cannot load the image plugin /nonexistent/libshadergrade_oiio.so"),
             std::string::npos)
       << r.output;
+}
+
+TEST(CompareCommand, PngNeedsNoImagePlugin) {
+  CommandResult r = run_shadergrade(
+      "compare exercises/sheet1/assets/albedo.png exercises/sheet1/assets/albedo.png",
+      "SHADERGRADE_OIIO_PLUGIN=/nonexistent/libshadergrade_oiio.so");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 TEST(CompareCommand, AMissingFileIsNamed) {

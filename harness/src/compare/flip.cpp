@@ -773,13 +773,21 @@ FloatMap flip_error_map(const Image& reference, const Image& test, const FlipOpt
 ErrorStatistics error_statistics(const FloatMap& errors) {
   ErrorStatistics s;
   if (errors.values.empty()) return s;
-  std::vector<float> sorted(errors.values.begin(), errors.values.end());
+  // Only the non-zero errors are sorted: where images agree (most of a
+  // passing render) the error is 0, and zeros change neither the sums nor
+  // where a running sum crosses a share, so the figures are the same.
+  std::vector<float> sorted;
+  sorted.reserve(errors.values.size() / 4);
+  for (float v : errors.values) {
+    if (v != 0.0f) sorted.push_back(v);
+  }
+  const bool has_zeros = sorted.size() < errors.values.size();
   std::sort(sorted.begin(), sorted.end());
   double sum = 0;
   for (float v : sorted) sum += v;
-  s.mean = sum / static_cast<double>(sorted.size());
-  s.min = sorted.front();
-  s.max = sorted.back();
+  s.mean = sum / static_cast<double>(errors.values.size());
+  s.min = sorted.empty() ? 0.0f : (has_zeros ? std::min(sorted.front(), 0.0f) : sorted.front());
+  s.max = sorted.empty() ? 0.0f : (has_zeros ? std::max(sorted.back(), 0.0f) : sorted.back());
   // The tool's weighted percentile: the first value, in ascending order, at
   // which the running sum of values passes the given share of their total.
   const double shares[3] = {0.25, 0.5, 0.75};

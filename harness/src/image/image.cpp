@@ -8,19 +8,68 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <new>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "png_codec.hpp"
 #include "shadergrade/files.hpp"
 
 namespace sg {
 
+namespace {
+
+constexpr std::size_t kLarge = 1u << 20, kHuge = 2u << 20;
+
+// Freed large buffers are kept for the next allocation of the same size, up
+// to a bound: a check allocates and frees dozens of same-sized images, and
+// in a fresh process every new page costs a fault, zeroing and (with huge
+// pages) compaction, which took a third of a failing check's time.
+class BufferPool {
+ public:
+  static constexpr std::size_t kKeptBytes = 256u << 20;
+
+  void* take(std::size_t rounded) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = free_.find(rounded);
+    if (it == free_.end() || it->second.empty()) return nullptr;
+    void* p = it->second.back();
+    it->second.pop_back();
+    kept_ -= rounded;
+    return p;
+  }
+
+  // False when the pool is full: the caller frees the buffer.
+  bool give(void* p, std::size_t rounded) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_ + rounded > kKeptBytes) return false;
+    free_[rounded].push_back(p);
+    kept_ += rounded;
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::size_t, std::vector<void*>> free_;
+  std::size_t kept_ = 0;
+};
+
+BufferPool& pool() {
+  static auto* instance = new BufferPool;  // never destroyed: buffers may be freed at exit
+  return *instance;
+}
+
+std::size_t rounded_size(std::size_t bytes) { return (bytes + kHuge - 1) / kHuge * kHuge; }
+
+}  // namespace
+
 void* allocate_large_buffer(std::size_t bytes) {
-  constexpr std::size_t kLarge = 1u << 20, kHuge = 2u << 20;
   if (bytes < kLarge) return ::operator new(bytes);
-  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  const std::size_t rounded = rounded_size(bytes);
+  if (void* reused = pool().take(rounded)) return reused;
   void* p = std::aligned_alloc(kHuge, rounded);
   if (p == nullptr) throw std::bad_alloc();
   // Only advice: where huge pages are off, ordinary pages serve.
@@ -29,9 +78,9 @@ void* allocate_large_buffer(std::size_t bytes) {
 }
 
 void free_large_buffer(void* p, std::size_t bytes) {
-  if (bytes < (1u << 20)) {
+  if (bytes < kLarge) {
     ::operator delete(p);
-  } else {
+  } else if (!pool().give(p, rounded_size(bytes))) {
     std::free(p);
   }
 }
@@ -115,6 +164,7 @@ Result<Image> read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return single_error(name, 0, "image file not found");
   if (fs::is_directory(path, ec)) return single_error(name, 0, "is a directory, not an image");
+  if (png::is_png_file(path)) return png::read(path);
   const Codec& c = codec();
   if (!c.read) return single_error(name, 0, c.error);
   int w = 0, h = 0;
@@ -140,21 +190,27 @@ Diagnostics write_image(const Image& image, const fs::path& path, int bits) {
       image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
     return single_error(name, 0, "cannot write an empty or malformed image");
   }
-  const Codec& c = codec();
-  if (!c.write) return single_error(name, 0, c.error);
   const std::string ext = lower_extension(path);
   const std::string hint = ext.empty() ? std::string() : ext.substr(1);
-  FloatBuffer data = image.pixels;
-  if (hint != "exr") {
-    for (float& v : data) v = clamp_unit(v);
-  }
   const fs::path temp = temporary_sibling(path);
-  char* message = nullptr;
-  if (!c.write(temp.string().c_str(), hint.c_str(), image.width, image.height, data.data(), bits,
-               &message)) {
-    std::error_code ec;
-    fs::remove(temp, ec);
-    return single_error(name, 0, take_message(c, message));
+  if (hint == "png") {
+    if (const std::string why = png::write(image, temp, bits); !why.empty()) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      return single_error(name, 0, why);
+    }
+  } else {
+    const Codec& c = codec();
+    if (!c.write) return single_error(name, 0, c.error);
+    Image data = image;
+    if (hint != "exr") clamp_to_unit(data);
+    char* message = nullptr;
+    if (!c.write(temp.string().c_str(), hint.c_str(), image.width, image.height, data.pixels.data(),
+                 bits, &message)) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      return single_error(name, 0, take_message(c, message));
+    }
   }
   std::error_code ec;
   fs::rename(temp, path, ec);
@@ -172,7 +228,15 @@ void clamp_to_unit(Image& image) {
 
 void quantize_to_8bit(Image& image) {
   // An 8-bit target cannot hold values outside [0, 1] either, so clamp first.
-  for (float& v : image.pixels) v = std::round(clamp_unit(v) * 255.0f) / 255.0f;
+  // floor(x + 0.5) is std::round for x >= 0 except just below 0.5, where
+  // the addition rounds up; the fix-up keeps it exact, and the loop, unlike
+  // one calling std::round, vectorises.
+  for (float& v : image.pixels) {
+    const float x = clamp_unit(v) * 255.0f;
+    float r = static_cast<float>(static_cast<int>(x + 0.5f));
+    if (x < r - 0.5f) r -= 1.0f;  // r - 0.5 is exact; r - x might not be
+    v = r / 255.0f;
+  }
 }
 
 Image side_by_side(const std::vector<const Image*>& images, int gap, float gap_value) {

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <png.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -98,7 +99,7 @@ TEST_F(ImageFiles, ExrKeepsHalfFloatsUnclamped) {
 
 TEST_F(ImageFiles, IntegerFormatsClamp) {
   Image im(2, 1);
-  im.pixels = {1.5f, -0.5f, 0.5f, 2.0f, 0.0f, 1.0f};
+  im.pixels = {1.5f, -0.5f, 0.5f, 2.0f, std::nanf(""), 1.0f};
   const fs::path file = dir_ / "clamp.png";
   ASSERT_TRUE(write_image(im, file).empty());
   auto back = read_image(file);
@@ -107,6 +108,7 @@ TEST_F(ImageFiles, IntegerFormatsClamp) {
   EXPECT_EQ(back->pixels[1], 0.0f);
   EXPECT_NEAR(back->pixels[2], 128.0f / 255.0f, 1e-6);
   EXPECT_EQ(back->pixels[3], 1.0f);
+  EXPECT_EQ(back->pixels[4], 0.0f);  // NaN shows as black
 }
 
 TEST_F(ImageFiles, OverwritesAnExistingFile) {
@@ -204,6 +206,95 @@ TEST_F(ImageFiles, AlphaIsDroppedAndColourIsAsStored) {
   EXPECT_NEAR(r->pixels[2], 1.0f, 1e-6);
 }
 
+// Writes a PNG with libpng directly, in layouts write_image never makes
+// (palette, fewer than 8 bits, interlaced).
+void write_png_raw(const fs::path& file, int w, int h, int depth, int type, int interlace,
+                   const std::vector<png_byte>& rows, const std::vector<png_color>& palette = {}) {
+  FILE* f = std::fopen(file.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_set_IHDR(png, info, w, h, depth, type, interlace, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (!palette.empty()) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
+  png_write_info(png, info);
+  const std::size_t row_bytes = rows.size() / h;
+  std::vector<png_bytep> pointers;
+  for (int y = 0; y < h; ++y) pointers.push_back(const_cast<png_bytep>(&rows[y * row_bytes]));
+  png_write_image(png, pointers.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+}
+
+TEST_F(ImageFiles, PalettePngIsExpandedToItsColours) {
+  const fs::path file = dir_ / "palette.png";
+  write_png_raw(file, 2, 1, 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, {1, 0},
+                {{10, 20, 30}, {255, 128, 0}});
+  auto r = read_image(file);
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  EXPECT_EQ(r->pixel(0, 0)[0], 1.0f);
+  EXPECT_EQ(r->pixel(0, 0)[1], 128.0f / 255.0f);
+  EXPECT_EQ(r->pixel(1, 0)[2], 30.0f / 255.0f);
+}
+
+TEST_F(ImageFiles, OneBitGreyIsBlackAndWhite) {
+  const fs::path file = dir_ / "bits.png";
+  write_png_raw(file, 8, 1, 1, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, {0b10100000});
+  auto r = read_image(file);
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  EXPECT_EQ(r->pixel(0, 0)[1], 1.0f);
+  EXPECT_EQ(r->pixel(1, 0)[1], 0.0f);
+  EXPECT_EQ(r->pixel(2, 0)[1], 1.0f);
+  EXPECT_EQ(r->pixel(7, 0)[1], 0.0f);
+}
+
+TEST_F(ImageFiles, InterlacedPngReadsAsStored) {
+  const fs::path file = dir_ / "adam7.png";
+  const int w = 9, h = 9;
+  std::vector<png_byte> rows(w * h * 3);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<png_byte>(i * 7 % 256);
+  write_png_raw(file, w, h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_ADAM7, rows);
+  auto r = read_image(file);
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(r->pixels[i], rows[i] / 255.0f) << i;
+  }
+}
+
+TEST_F(ImageFiles, WrittenPngReadsTheSameInOpenImageIO) {
+  Image im = quantized_pattern(6, 4, 65535);
+  const fs::path file = dir_ / "shared.png";
+  ASSERT_TRUE(write_image(im, file, 16).empty());
+  auto in = OIIO::ImageInput::open(file.string());
+  ASSERT_TRUE(in);
+  std::vector<std::uint16_t> ints(im.pixels.size());
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, ints.data()));
+  for (std::size_t i = 0; i < ints.size(); ++i) {
+    ASSERT_EQ(ints[i], static_cast<std::uint16_t>(std::lround(im.pixels[i] * 65535.0f))) << i;
+  }
+}
+
+TEST_F(ImageFiles, TruncatedPngIsADiagnosticNotACrash) {
+  const fs::path file = dir_ / "cut.png";
+  ASSERT_TRUE(write_image(quantized_pattern(64, 64, 255), file).empty());
+  fs::resize_file(file, fs::file_size(file) / 2);
+  auto r = read_image(file);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics().items()[0].file, file.string());
+  EXPECT_NE(r.diagnostics().to_string().find("cannot decode"), std::string::npos)
+      << r.diagnostics().to_string();
+}
+
+TEST_F(ImageFiles, OtherFormatsStillRead) {
+  const fs::path file = dir_ / "other.tga";
+  ASSERT_TRUE(write_image(quantized_pattern(5, 3, 255), file).empty());
+  auto r = read_image(file);
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  EXPECT_EQ(r->width, 5);
+}
+
 TEST(ImageHelpers, ClampToUnit) {
   Image im(2, 1);
   im.pixels = {-1.0f, 0.25f, 1.0f, 7.0f, std::nanf(""), 0.0f};
@@ -225,6 +316,30 @@ TEST(ImageHelpers, QuantizeTo8Bit) {
   Image again = im;
   quantize_to_8bit(again);
   EXPECT_EQ(again.pixels, im.pixels);
+}
+
+TEST(ImageHelpers, QuantizeTo8BitRoundsLikeStdRound) {
+  // Every level's midpoint and its float neighbours, the largest float below
+  // 0.5 / 255 among them, and random values.
+  std::vector<float> values;
+  for (int k = 0; k < 256; ++k) {
+    const float mid = (k + 0.5f) / 255.0f;
+    values.push_back(mid);
+    values.push_back(std::nextafter(mid, 0.0f));
+    values.push_back(std::nextafter(mid, 1.0f));
+  }
+  values.push_back(std::nextafter(0.5f, 0.0f) / 255.0f);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> any(-0.1f, 1.1f);
+  for (int i = 0; i < 30000; ++i) values.push_back(any(rng));
+  while (values.size() % 3 != 0) values.push_back(0.0f);
+  Image im(static_cast<int>(values.size() / 3), 1);
+  std::copy(values.begin(), values.end(), im.pixels.begin());
+  quantize_to_8bit(im);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const float clamped = std::min(std::max(values[i], 0.0f), 1.0f);
+    ASSERT_EQ(im.pixels[i], std::round(clamped * 255.0f) / 255.0f) << values[i];
+  }
 }
 
 TEST(ImageHelpers, SideBySidePlacesImagesWithGaps) {
