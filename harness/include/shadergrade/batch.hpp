@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,63 @@ struct ChildOutcome {
 };
 
 // Runs argv[0] (a path) with the arguments, in a process group of its own so
-// that whatever it starts ends with it. Blocks until it ends.
+// that whatever it starts ends with it. Blocks until it ends. The child is
+// killed when the thread that started it ends.
 ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& limits);
+
+// Runs `body` in a forked child under the same limits; its return value is
+// the exit code. Only for a single-threaded caller: the child gets a copy
+// of the caller's memory but none of its other threads, so a lock another
+// thread held at the fork would stay locked in the child forever.
+ChildOutcome run_forked(const std::function<int()>& body, const ChildLimits& limits);
+
+// --- the check server (`shadergrade check --serve`) --------------------------
+//
+// One JSON object per line each way. The server first sends {"ready": true,
+// "renderer": "..."} (or {"ready": false, "error": "..."}); then every
+// request line gets one reply line, the outcome of the child that checked.
+
+struct CheckRequest {
+  std::filesystem::path student, out, json, grades;
+  std::vector<std::string> tasks;  // empty: every task
+  ChildLimits limits;
+};
+
+nlohmann::json to_json(const CheckRequest& request);
+CheckRequest check_request_from_json(const nlohmann::json& message);
+nlohmann::json to_json(const ChildOutcome& outcome);
+ChildOutcome child_outcome_from_json(const nlohmann::json& message);
+
+// A batch worker's end of a check server: started on the first check, and
+// started again after it dies. Not thread-safe: one per worker.
+class CheckServer {
+ public:
+  // `argv`: the server's command line (argv[0] a path).
+  explicit CheckServer(std::vector<std::string> argv) : argv_(std::move(argv)) {}
+  ~CheckServer() { stop(); }
+  CheckServer(const CheckServer&) = delete;
+  CheckServer& operator=(const CheckServer&) = delete;
+
+  // The outcome of the check; `started` is false when no server could be
+  // had or it failed mid-way (`why_not` says why), and the caller then
+  // checks another way.
+  ChildOutcome check(const CheckRequest& request);
+  const std::string& why_not() const { return why_not_; }
+
+ private:
+  bool start();
+  void stop();
+  // The next line from the server, waiting at most `seconds`.
+  std::optional<std::string> read_line(double seconds);
+
+  std::vector<std::string> argv_;
+  int pid_ = -1;
+  int to_server_ = -1;
+  int from_server_ = -1;
+  std::string pending_;  // read but not yet returned
+  std::string why_not_;
+  int failed_starts_ = 0;
+};
 
 // --- grades ------------------------------------------------------------------
 

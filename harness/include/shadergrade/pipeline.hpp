@@ -167,6 +167,17 @@ class Grader {
   // The renderer's description (creates the backend if needed).
   Result<std::string> renderer();
 
+  // Takes the renderer's description as given (learnt by a probe in another
+  // process), so that cache keys are had without making a GL context here.
+  void assume_renderer(std::string description);
+
+  // Prepares every graded scene and reads every reference image that the
+  // cache or the baked images hold, without rendering anything and without
+  // a GL context: a process that forks a child per submission does this
+  // once, and the children share the images. What is missing is left for
+  // the children to render.
+  void preload_references();
+
   // The scenes of a task that this grader grades (public, plus hidden ones when asked).
   std::vector<const SceneSpec*> scenes_of(const TaskSpec& task) const;
 
@@ -220,6 +231,8 @@ class Grader {
   std::map<std::string, ReferenceImage> images_;  // references and mistakes, by Solution::memo
   std::map<std::string, ProgramId> solution_programs_;  // by task and shader folder
   std::optional<nlohmann::json> baked_manifest_;
+  std::optional<std::string> assumed_renderer_;
+  bool offline_ = false;  // while preloading: nothing may be rendered
   std::optional<std::vector<MistakeSpec>> mistakes_;
   Diagnostics mistakes_diagnostics_;
   mutable std::mutex activity_mutex_;

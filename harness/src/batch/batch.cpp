@@ -53,36 +53,65 @@ class Grading {
     return options_.out / "grades" / (student_out.filename().string() + ".json");
   }
 
-  std::vector<std::string> check_arguments(const fs::path& student, const fs::path& out,
-                                           const std::string& task) const {
-    std::vector<std::string> argv = {options_.program,
-                                     "check",
-                                     "--sheet",
-                                     options_.sheet.string(),
-                                     "--student",
-                                     student.string(),
-                                     "--out",
-                                     out.string(),
-                                     "--cache",
-                                     (options_.out / ".cache").string(),
-                                     "--json",
-                                     (out / "results.json").string(),
-                                     "--grades",
-                                     grades_file(out).string(),
-                                     "--color",
-                                     "never",
-                                     "--conceal-hidden",
-                                     "--threads",
-                                     "1",
-                                     "--time-limit",
-                                     std::to_string(options_.task_time_limit),
-                                     "--task-time-limit",
-                                     std::to_string(options_.task_time_limit)};
-    if (!task.empty()) {
+  // What every check of the batch is run with, in a child of its own or in
+  // the check server.
+  std::vector<std::string> common_arguments() const {
+    return {"--sheet",
+            options_.sheet.string(),
+            "--cache",
+            (options_.out / ".cache").string(),
+            "--color",
+            "never",
+            "--conceal-hidden",
+            "--threads",
+            "1",
+            "--time-limit",
+            std::to_string(options_.task_time_limit),
+            "--task-time-limit",
+            std::to_string(options_.task_time_limit)};
+  }
+
+  std::vector<std::string> server_arguments() const {
+    std::vector<std::string> argv = {options_.program, "check", "--serve"};
+    for (auto& a : common_arguments()) argv.push_back(std::move(a));
+    return argv;
+  }
+
+  std::vector<std::string> check_arguments(const CheckRequest& request) const {
+    std::vector<std::string> argv = {options_.program, "check",
+                                     "--student",      request.student.string(),
+                                     "--out",          request.out.string(),
+                                     "--json",         request.json.string(),
+                                     "--grades",       request.grades.string()};
+    for (auto& a : common_arguments()) argv.push_back(std::move(a));
+    for (const auto& task : request.tasks) {
       argv.push_back("--task");
       argv.push_back(task);
     }
     return argv;
+  }
+
+  CheckRequest request(const fs::path& student, const fs::path& out, const std::string& task,
+                       int tasks) const {
+    CheckRequest r;
+    r.student = student;
+    r.out = out;
+    r.json = out / "results.json";
+    r.grades = grades_file(out);
+    if (!task.empty()) r.tasks = {task};
+    r.limits = limits(tasks);
+    return r;
+  }
+
+  // One check, in the worker's check server when it has one (a child forked
+  // from a prepared process), else in a fresh process. Both run the same
+  // check with the same limits.
+  ChildOutcome run_check(CheckServer* server, const CheckRequest& request) const {
+    if (server) {
+      ChildOutcome o = server->check(request);
+      if (o.started) return o;
+    }
+    return run_child(check_arguments(request), request.limits);
   }
 
   ChildLimits limits(int tasks) const {
@@ -97,12 +126,12 @@ class Grading {
   // One child for every task: the fast path. When it ends abnormally, the
   // task that ran out of time (named by the child's watchdog) is recorded
   // in `timed_out` and false returned.
-  bool grade_all(const fs::path& student, const fs::path& out, StudentGrade& grade,
-                 std::vector<TaskGrade>& timed_out) const {
+  bool grade_all(CheckServer* server, const fs::path& student, const fs::path& out,
+                 StudentGrade& grade, std::vector<TaskGrade>& timed_out) const {
     std::error_code ec;
     fs::remove(grades_file(out), ec);
-    const ChildOutcome o = run_child(check_arguments(student, out, ""),
-                                     limits(static_cast<int>(options_.task_ids.size())));
+    const ChildOutcome o =
+        run_check(server, request(student, out, "", static_cast<int>(options_.task_ids.size())));
     grade.seconds += o.seconds;
     grade.max_rss_kb = std::max(grade.max_rss_kb, o.max_rss_kb);
     if (o.exit_code == 3) {
@@ -133,8 +162,8 @@ class Grading {
 
   // One child per task, after the fast path ended abnormally: a crash or a
   // timeout then costs only the task that caused it.
-  void grade_each(const fs::path& student, const fs::path& out, StudentGrade& grade,
-                  const std::vector<TaskGrade>& known) const {
+  void grade_each(CheckServer* server, const fs::path& student, const fs::path& out,
+                  StudentGrade& grade, const std::vector<TaskGrade>& known) const {
     grade.tasks.clear();
     std::string feedback;
     for (const std::string& task : options_.task_ids) {
@@ -146,7 +175,7 @@ class Grading {
       }
       std::error_code ec;
       fs::remove(grades_file(out), ec);
-      const ChildOutcome o = run_child(check_arguments(student, out, task), limits(1));
+      const ChildOutcome o = run_check(server, request(student, out, task, 1));
       grade.seconds += o.seconds;
       grade.max_rss_kb = std::max(grade.max_rss_kb, o.max_rss_kb);
       feedback += o.output;
@@ -233,14 +262,14 @@ BatchResult grade_batch(const BatchOptions& options,
   Grading grading(options);
   if (!options.reference_dir.empty() && fs::is_directory(options.reference_dir, ec)) {
     const fs::path out = options.out / ".reference-check";
-    const ChildOutcome o = run_child(
-        [&] {
-          auto argv = grading.check_arguments(options.reference_dir, out, "");
-          argv.push_back("--images");
-          argv.push_back("none");
-          return argv;
-        }(),
-        grading.limits(static_cast<int>(options.task_ids.size())));
+    const CheckRequest request =
+        grading.request(options.reference_dir, out, "", static_cast<int>(options.task_ids.size()));
+    auto argv = grading.check_arguments(request);
+    argv.push_back("--images");
+    argv.push_back("none");
+    // Also fills the cache with the references, which the check servers
+    // then read once each.
+    const ChildOutcome o = run_child(argv, request.limits);
     if (o.exit_code != 0) {
       result.diagnostics.error(options.reference_dir.generic_string(), 0,
                                "the reference solutions do not pass their own sheet, so no "
@@ -260,6 +289,7 @@ BatchResult grade_batch(const BatchOptions& options,
   const auto started = std::chrono::steady_clock::now();
 
   auto worker = [&] {
+    CheckServer server(grading.server_arguments());
     for (std::size_t i = next++; i < submissions.size(); i = next++) {
       const Submission& s = submissions[i];
       StudentGrade& grade = grades[i];
@@ -288,8 +318,8 @@ BatchResult grade_batch(const BatchOptions& options,
           std::error_code created;  // this thread's own: `ec` belongs to the caller
           fs::create_directories(out, created);
           std::vector<TaskGrade> timed_out;
-          if (!grading.grade_all(*folder, out, grade, timed_out)) {
-            grading.grade_each(*folder, out, grade, timed_out);
+          if (!grading.grade_all(&server, *folder, out, grade, timed_out)) {
+            grading.grade_each(&server, *folder, out, grade, timed_out);
           }
         }
       }

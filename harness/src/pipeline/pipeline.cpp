@@ -310,9 +310,24 @@ void Grader::set_task(const std::string& task_id) {
 }
 
 Result<std::string> Grader::renderer() {
+  if (assumed_renderer_) return *assumed_renderer_;
   auto b = backend();
   if (!b) return b.diagnostics();
   return (*b)->renderer();
+}
+
+void Grader::assume_renderer(std::string description) {
+  assumed_renderer_ = std::move(description);
+}
+
+void Grader::preload_references() {
+  offline_ = true;
+  for (const TaskSpec& task : sheet_.tasks) {
+    for (const SceneSpec* scene : scenes_of(task)) (void)reference(task, *scene);
+  }
+  (void)mistakes();
+  offline_ = false;
+  times_ = PhaseTimes{};  // the children's times are their own
 }
 
 std::vector<const SceneSpec*> Grader::scenes_of(const TaskSpec& task) const {
@@ -552,6 +567,8 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
       return remember({std::make_shared<const Image>(std::move(*image)), "cached", {}});
     }
   }
+
+  if (offline_) return single_error(display_path(cached), 0, "not rendered while preloading");
 
   // Solution programs are kept for the whole run: every scene of a task uses one.
   const std::string program_key = task.id + "\n" + solution.shader_dir.string();

@@ -1,0 +1,51 @@
+// `shadergrade check` in two halves: preparing a grader for a sheet, and
+// checking one student with it. The check command does both once; its
+// `--serve` mode (what `shadergrade grade` runs) prepares once and checks
+// many students, each in a child process forked from the prepared one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "shadergrade/pipeline.hpp"
+#include "shadergrade/spec.hpp"
+
+namespace sg::cli {
+
+// Everything about one student's check.
+struct CheckRun {
+  std::string student;
+  std::vector<std::string> tasks;
+  std::string out = "out";
+  std::string json;
+  std::string grades;
+  std::string images = "failing";
+  std::string color = "auto";
+  bool verbose = false;
+  bool conceal_hidden = false;
+  double time_limit = 60;  // one compile or render
+  double task_time_limit = 0;
+};
+
+struct CheckOptions {
+  CommonOptions common;
+  CheckRun run;
+  std::string cache;
+  bool baked = false;
+  bool no_cache = false;
+  bool serve = false;
+};
+
+GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& sheet);
+
+// Grades the student, prints the report and writes the files `run` names.
+// Returns the exit code of `shadergrade check`.
+int check_student(Grader& grader, const CheckRun& run);
+
+// The server of `check --serve` (check_server.cpp): answers one request
+// line on standard input with one reply line on standard output, until
+// standard input ends.
+int serve_checks(Grader& grader, const CheckRun& defaults);
+
+}  // namespace sg::cli
