@@ -1,6 +1,9 @@
 // `shadergrade grade` on a generated batch: correct, mistaken, broken,
-// missing, endless-loop submissions, a folder and an archive, an LMS-style
-// name; the gradebook's content, the resume after a killed run, and shards.
+// missing, endless-loop, memory-hungry and crashing submissions, folders, a
+// .tar.gz and a .zip, an LMS-style name; the gradebook's content, the
+// resume after a killed run, and shards.
+#include <archive.h>
+#include <archive_entry.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -27,6 +30,35 @@ void copy_shaders(const fs::path& from, const fs::path& to) {
   }
 }
 
+// A .zip of the files of `from`, as the folder `inside`.
+void zip_folder(const fs::path& from, const std::string& inside, const fs::path& zip) {
+  archive* a = archive_write_new();
+  ASSERT_EQ(archive_write_set_format_zip(a), ARCHIVE_OK);
+  ASSERT_EQ(archive_write_open_filename(a, zip.c_str()), ARCHIVE_OK) << archive_error_string(a);
+  for (const auto& file : fs::directory_iterator(from)) {
+    const std::string data = read_text(file.path());
+    archive_entry* entry = archive_entry_new();
+    archive_entry_set_pathname(entry, (inside + "/" + file.path().filename().string()).c_str());
+    archive_entry_set_filetype(entry, AE_IFREG);
+    archive_entry_set_perm(entry, 0644);
+    archive_entry_set_size(entry, static_cast<la_int64_t>(data.size()));
+    ASSERT_EQ(archive_write_header(a, entry), ARCHIVE_OK) << archive_error_string(a);
+    ASSERT_EQ(archive_write_data(a, data.data(), data.size()),
+              static_cast<la_ssize_t>(data.size()));
+    archive_entry_free(entry);
+  }
+  ASSERT_EQ(archive_write_close(a), ARCHIVE_OK);
+  archive_write_free(a);
+}
+
+// The reference phong.frag with `statements` before its output.
+std::string phong_with(const std::string& statements, const std::string& output) {
+  std::string frag = read_text(reference1_dir() / "phong.frag");
+  const std::string line = "    fragColor = vec4(color, 1.0);";
+  frag.replace(frag.find(line), line.size(), statements + "    fragColor = " + output + ";");
+  return frag;
+}
+
 // The batch every test grades.
 void make_batch(const fs::path& dir) {
   const fs::path reference = reference1_dir();
@@ -44,13 +76,20 @@ void make_batch(const fs::path& dir) {
   std::ofstream(dir / "carol/gamma.frag") << "#version 330 core\nvoid main() { oops }\n";
   fs::create_directories(dir / "dave");  // submitted nothing
   copy_shaders(reference, dir / "eve");  // phong never ends
-  std::string frag = read_text(reference / "phong.frag");
-  frag.replace(frag.find("    fragColor = vec4(color, 1.0);"), 33,
-               "    float k = 0.0;\n"
-               "    while (uShininess > 0.0) { k += 1.0; if (k < -1.0) break; }\n"
-               "    fragColor = vec4(color + k, 1.0);");
-  std::ofstream(dir / "eve/phong.frag") << frag;
+  std::ofstream(dir / "eve/phong.frag") << phong_with(
+      "    float k = 0.0;\n"
+      "    while (uShininess > 0.0) { k += 1.0; if (k < -1.0) break; }\n",
+      "vec4(color + k, 1.0)");
   copy_shaders(reference, dir / "Doe_Frank_fdoe_sheet1");  // an LMS download's name
+  // heidi: an expression 30000 terms deep, which glslang accepts and Mesa's
+  // compiler recurses on until its stack (8 MiB by default) overflows.
+  copy_shaders(reference, dir / "heidi");
+  std::string deep = "color.r";
+  for (int i = 1; i < 30000; ++i) deep += "+color.r";
+  std::ofstream(dir / "heidi/phong.frag")
+      << phong_with("    float deep = " + deep + ";\n", "vec4(color + deep * 0.0, 1.0)");
+  // ivan: correct, as a .zip of sheet1/.
+  zip_folder(reference, "sheet1", dir / "ivan.zip");
 }
 
 std::string grade_args(const fs::path& submissions, const fs::path& out,
@@ -98,15 +137,20 @@ TEST_F(GradeCommand, GivesEveryStudentTheirVerdicts) {
   EXPECT_EQ(book.at("carol"), "carol,10.00,10.00,10.00,0.00,30.00");
   EXPECT_EQ(book.at("dave"), "dave,0.00,0.00,0.00,0.00,0.00");
   EXPECT_EQ(book.at("eve"), "eve,10.00,0.00,10.00,10.00,30.00");
+  EXPECT_EQ(book.at("heidi"), "heidi,10.00,0.00,10.00,10.00,30.00");
+  EXPECT_EQ(book.at("ivan"), "ivan,10.00,10.00,10.00,10.00,40.00");
   ASSERT_EQ(book.count("bob"), 1u);
   EXPECT_EQ(book.at("bob").rfind("bob,10.00,", 0), 0u) << book.at("bob");
-  EXPECT_EQ(book.size(), 7u);  // the header and six students
+  EXPECT_EQ(book.size(), 9u);  // the header and eight students
 
   const std::string tasks = read_text(out_->path() / "tasks.csv");
   EXPECT_NE(tasks.find("eve,phong,timeout,0.00,10.00"), std::string::npos) << tasks;
   EXPECT_NE(tasks.find("carol,gamma,error,0.00,10.00"), std::string::npos) << tasks;
   EXPECT_NE(tasks.find("dave,phong,error"), std::string::npos) << tasks;
   EXPECT_NE(tasks.find(",not-renormalised,"), std::string::npos) << tasks;
+  EXPECT_NE(tasks.find("heidi,phong,crash,0.00,10.00,,,the grader ended by signal 11"),
+            std::string::npos)
+      << tasks;
 }
 
 TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
@@ -125,7 +169,7 @@ TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
 
 TEST_F(GradeCommand, WritesASummaryForTheTutor) {
   const std::string html = read_text(out_->path() / "summary.html");
-  EXPECT_NE(html.find("6 submissions graded"), std::string::npos);
+  EXPECT_NE(html.find("8 submissions graded"), std::string::npos);
   EXPECT_NE(html.find("phong/not-renormalised"), std::string::npos) << html;
   EXPECT_NE(html.find("Slowest submissions"), std::string::npos);
 }
@@ -140,7 +184,7 @@ TEST_F(GradeCommand, ARegradeWithDiffListsWhoMovedAndWhy) {
   CommandResult r = run_shadergrade(grade_args(batch.path(), out.path()) + " --diff '" +
                                     out_->path().string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("graded 1 submissions, 5 from the journal"), std::string::npos)
+  EXPECT_NE(r.output.find("graded 1 submissions, 7 from the journal"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("1 students changed"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("alice: 40.00 -> "), std::string::npos) << r.output;
@@ -152,7 +196,7 @@ TEST_F(GradeCommand, ASecondRunTakesEveryResultFromTheJournal) {
   const std::string before = read_text(out_->path() / "gradebook.csv");
   CommandResult again = run_shadergrade(grade_args(batch_->path(), out_->path()));
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find("graded 0 submissions, 6 from the journal"), std::string::npos)
+  EXPECT_NE(again.output.find("graded 0 submissions, 8 from the journal"), std::string::npos)
       << again.output;
   EXPECT_EQ(read_text(out_->path() / "gradebook.csv"), before);
 }
@@ -195,6 +239,28 @@ TEST_F(GradeCommand, ShardsTogetherGradeEveryoneOnceAndMergeToOneRun) {
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   EXPECT_EQ(read_text(merged.path() / "gradebook.csv"), read_text(out_->path() / "gradebook.csv"));
   EXPECT_EQ(read_text(merged.path() / "tasks.csv"), read_text(out_->path() / "tasks.csv"));
+}
+
+// Under a memory limit of its own: a shader that needs more memory than a
+// child may have is that task's error, and the rest of the batch is graded.
+TEST(GradeCommandLimits, AShaderThatExhaustsMemoryIsAnErrorAndTheOthersAreGraded) {
+  TempDir batch, out;
+  copy_shaders(reference1_dir(), batch.path() / "judy");
+  copy_shaders(reference1_dir(), batch.path() / "grace");
+  // LLVM needs gigabytes to compile this array.
+  std::ofstream(batch.path() / "grace/phong.frag") << phong_with(
+      "    float big[20000000];\n"
+      "    for (int i = 0; i < 3; ++i) big[i * 7919 + int(gl_FragCoord.x)] = color.r;\n",
+      "vec4(color + big[int(gl_FragCoord.y)], 1.0)");
+  CommandResult r = run_shadergrade(grade_args(batch.path(), out.path(), "--memory-limit 1024"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto book = rows(read_text(out.path() / "gradebook.csv"));
+  EXPECT_EQ(book.at("judy"), "judy,10.00,10.00,10.00,10.00,40.00");
+  EXPECT_EQ(book.at("grace"), "grace,10.00,0.00,10.00,10.00,30.00");
+  const std::string tasks = read_text(out.path() / "tasks.csv");
+  EXPECT_NE(tasks.find("grace,phong,error,0.00,10.00,,,\"ran out of memory (limit 1024 MiB)"),
+            std::string::npos)
+      << tasks;
 }
 
 }  // namespace

@@ -145,7 +145,9 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
       any_error = any_error || e.severity == Severity::error;
     if (!any_error) {
       out.error(p.source->path, 0,
-                std::string("glslang rejected the ") + stage_noun(p.stage) + " without saying why");
+                std::string("glslang rejected the ") + stage_noun(p.stage) +
+                    " without saying why; a shader too large or too deeply nested for the "
+                    "memory the grader may use ends this way");
     }
   }
   return facts.compiled && !p.diagnostics.has_errors();
