@@ -23,6 +23,7 @@ packages=(
   libbenchmark-dev
 )
 test_packages=(
+  chromium                # headless browser that loads report.html in the tests
 )
 if [[ ${1:-} == --test ]]; then
   packages+=("${test_packages[@]}")

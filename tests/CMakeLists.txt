@@ -10,7 +10,8 @@ if(SHADERGRADE_E2E_TESTS)
   target_compile_definitions(shadergrade_e2e_tests PRIVATE
     SHADERGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADERGRADE_BINARY="$<TARGET_FILE:shadergrade>"
-    SHADERGRADE_TEST_CACHE="${CMAKE_BINARY_DIR}/e2e-reference-cache")
+    SHADERGRADE_TEST_CACHE="${CMAKE_BINARY_DIR}/e2e-reference-cache"
+    SHADERGRADE_ARTIFACTS="${CMAKE_BINARY_DIR}/artifacts")
   add_dependencies(shadergrade_e2e_tests shadergrade)
   gtest_discover_tests(shadergrade_e2e_tests DISCOVERY_TIMEOUT 120
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

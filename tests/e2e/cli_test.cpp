@@ -314,9 +314,14 @@ TEST(CheckCommand, ConcealedHiddenScenesKeepTheirNamesOnlyInTheGradesFile) {
       "check --sheet grading/sheet1.toml --task phong --conceal-hidden --color never "
       "--student reference/sheet1/mistakes/phong/light-reversed --out '" +
       out.path().string() + "' --json '" + (out.path() / "results.json").string() + "' --grades '" +
-      (out.path() / "grades.json").string() + "'");
+      (out.path() / "grades.json").string() + "' --html");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL hidden-1 (a hidden scene)"), std::string::npos) << r.output;
+  const std::string report = read_text(out.path() / "report.html");
+  EXPECT_NE(report.find("hidden-1"), std::string::npos);
+  EXPECT_EQ(report.find("hidden-sphere-warm"), std::string::npos);
+  // No image of a hidden scene is embedded.
+  EXPECT_EQ(report.find("render of hidden"), std::string::npos);
   EXPECT_EQ(r.output.find("hidden-sphere-warm"), std::string::npos) << r.output;
   EXPECT_EQ(read_text(out.path() / "results.json").find("hidden-sphere-warm"), std::string::npos);
   EXPECT_NE(read_text(out.path() / "grades.json").find("hidden-sphere-warm"), std::string::npos);

@@ -51,14 +51,9 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
-CommandResult run_shadergrade(const std::string& arguments, const std::string& environment) {
-  // Check runs share the test binary's reference cache (keyed by content).
-  std::string args = arguments;
-  if (args.rfind("check", 0) == 0) args += std::string(" --cache '") + SHADERGRADE_TEST_CACHE + "'";
-  const std::string command = "cd '" + source_dir().string() + "' && " + environment + " '" +
-                              SHADERGRADE_BINARY + "' " + args + " 2>&1";
+CommandResult run_command(const std::string& command) {
   CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return result;
   std::array<char, 4096> buffer;
   std::size_t n;
@@ -68,6 +63,14 @@ CommandResult run_shadergrade(const std::string& arguments, const std::string& e
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+CommandResult run_shadergrade(const std::string& arguments, const std::string& environment) {
+  // Check runs share the test binary's reference cache (keyed by content).
+  std::string args = arguments;
+  if (args.rfind("check", 0) == 0) args += std::string(" --cache '") + SHADERGRADE_TEST_CACHE + "'";
+  return run_command("cd '" + source_dir().string() + "' && " + environment + " '" +
+                     SHADERGRADE_BINARY + "' " + args);
 }
 
 }  // namespace sg::e2e

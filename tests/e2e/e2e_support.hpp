@@ -42,6 +42,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
+// Runs a shell command line; its stdout and stderr together.
+CommandResult run_command(const std::string& command);
+
 // Runs the shadergrade binary with the given arguments from the repository
 // root; `environment` ("NAME=value ...") is set for that command alone.
 CommandResult run_shadergrade(const std::string& arguments, const std::string& environment = "");

@@ -158,11 +158,15 @@ TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
     const fs::path dir = out_->path() / "students" / id;
     EXPECT_TRUE(fs::exists(dir / "results.json")) << id;
     EXPECT_TRUE(fs::exists(dir / "feedback.txt")) << id;
+    EXPECT_TRUE(fs::exists(dir / "report.html")) << id;
     // The tutor's full result names hidden scenes: it stays out of the folder.
     EXPECT_FALSE(fs::exists(dir / "grades.json")) << id;
     EXPECT_TRUE(fs::exists(out_->path() / "grades" / (std::string(id) + ".json"))) << id;
   }
   EXPECT_TRUE(fs::exists(out_->path() / "students/bob/phong/knot-diff.png"));
+  const std::string report = read_text(out_->path() / "students/bob/report.html");
+  EXPECT_NE(report.find("Known mistake:</b> Your image matches a render where the interpolated"),
+            std::string::npos);
   EXPECT_NE(read_text(out_->path() / "students/carol/feedback.txt").find("gamma.frag:2"),
             std::string::npos);
 }

@@ -48,6 +48,19 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
 nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sheet,
                                   const ImageIndex& images);
 
+struct HtmlOptions {
+  std::string language = "en";  // "de": task titles, hints and labels in German
+};
+
+// One self-contained page (style, script and images inline): per task its
+// verdict and points and its compile messages with the source lines they
+// point at; per scene its verdict, the known mistake's hint, what differs,
+// the student's render, the reference and the heat map with its legend
+// (from the files in `images`), a wipe between render and reference, and
+// the statistics. Passing scenes without images are listed in one line each.
+std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
+                        const HtmlOptions& options);
+
 // The whole result, machine-readable (what a batch reads back from each
 // child): per task its verdict, points and messages, per scene whether it
 // passed, its figures and the known mistake it resembles.

@@ -27,4 +27,17 @@ inline std::uint64_t content_hash(std::string_view data, std::uint64_t seed = 0)
 }
 std::string hex64(std::uint64_t value);
 
+// The text with every byte sequence that is not valid UTF-8 replaced by
+// U+FFFD: what a student's file holds may be anything, and HTML, XML and
+// JSON readers want valid text.
+std::string valid_utf8(std::string_view text);
+
+// For HTML and XML text and attribute values: & < > " ' escaped, control
+// characters other than tab and newline dropped (XML 1.0 forbids them), and
+// invalid UTF-8 repaired as valid_utf8 does.
+std::string markup_escape(std::string_view text);
+
+// Standard base64 (RFC 4648) with padding, for data: URLs.
+std::string base64(std::string_view bytes);
+
 }  // namespace sg

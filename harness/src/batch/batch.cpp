@@ -63,6 +63,7 @@ class Grading {
             "--color",
             "never",
             "--conceal-hidden",
+            "--html",  // the student's folder gets its report.html
             "--threads",
             "1",
             "--time-limit",

@@ -81,6 +81,14 @@ int check_student(Grader& grader, const CheckRun& run) {
         t.backend_setup, t.validate, t.compile, t.render, t.reference, t.compare, t.diagnose);
   }
 
+  if (run.html) {
+    const fs::path file =
+        run.html_file.empty() ? fs::path(run.out) / "report.html" : fs::path(run.html_file);
+    HtmlOptions html;
+    html.language = run.language;
+    if (!write_output(file, html_report(result, grader.sheet(), images, html))) return kExitSetup;
+    std::cout << "report: " << display_path(file) << "\n";
+  }
   if (!run.json.empty()) {
     auto json = gradescope_results(result, grader.sheet(), images);
     json["execution_time"] =
@@ -135,6 +143,13 @@ Command add_check_command(CLI::App& app) {
   cmd->add_option("--json", opt->run.json, "write Gradescope-style results.json here");
   cmd->add_option("--grades", opt->run.grades,
                   "write the whole result as JSON here (verdicts, points, scenes, mistakes)");
+  cmd->add_option("--html", opt->run.html_file,
+                  "write a self-contained report.html (default: OUT/report.html)")
+      ->expected(0, 1);
+  cmd->add_option("--lang", opt->run.language,
+                  "language of task titles, hints and report labels (messages stay English)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"en", "de"}));
   cmd->add_option("--images", opt->run.images, "which scenes get diff images")
       ->capture_default_str()
       ->check(CLI::IsMember({"failing", "all", "none"}));
@@ -161,7 +176,10 @@ Command add_check_command(CLI::App& app) {
                 "standard input, each in a child process of its own")
       ->group("");  // internal: not in --help
 
-  return {cmd, [opt] { return run_check(*opt); }};
+  return {cmd, [opt, cmd] {
+            opt->run.html = cmd->count("--html") > 0;
+            return run_check(*opt);
+          }};
 }
 
 }  // namespace sg::cli

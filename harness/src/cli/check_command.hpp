@@ -20,6 +20,9 @@ struct CheckRun {
   std::string out = "out";
   std::string json;
   std::string grades;
+  bool html = false;
+  std::string html_file;  // default: OUT/report.html
+  std::string language = "en";
   std::string images = "failing";
   std::string color = "auto";
   bool verbose = false;

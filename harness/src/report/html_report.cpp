@@ -1,0 +1,379 @@
+// report.html: one self-contained page a student opens in a browser. The
+// images are embedded as data: URLs (read back from the PNG files that
+// write_scene_images made), the style and the few lines of script are
+// inline, so the page can be mailed, uploaded as a CI artifact or opened
+// from a zip without its folder.
+#include <map>
+#include <sstream>
+
+#include "report_text.hpp"
+#include "shadergrade/files.hpp"
+#include "shadergrade/flip.hpp"
+#include "shadergrade/report.hpp"
+#include "shadergrade/text.hpp"
+
+namespace sg {
+
+using namespace report_text;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string esc(std::string_view text) { return markup_escape(text); }
+
+// Labels in the page's language; messages stay English (see the README).
+struct Words {
+  const char* student;
+  const char* reference;
+  const char* heatmap;
+  const char* legend_same;
+  const char* legend_different;
+  const char* wipe;
+  const char* show_student;
+  const char* show_reference;
+  const char* points;
+  const char* scenes_pass;
+  const char* total;
+  const char* every_task_passes;
+  const char* known_mistake;
+  const char* same_mistake;
+  const char* passing_scenes;
+  const char* hidden_note;
+};
+
+const Words kEnglish = {"Your render",
+                        "Reference",
+                        "Difference (FLIP heat map)",
+                        "0: the same",
+                        "1: very different",
+                        "Drag to wipe between your render (left) and the reference (right)",
+                        "yours",
+                        "reference",
+                        "points",
+                        "scenes pass",
+                        "Total",
+                        "Every task passes.",
+                        "Known mistake",
+                        "Same known mistake as above",
+                        "Passing scenes",
+                        "Hidden scenes are graded but not shown."};
+const Words kGerman = {
+    "Dein Bild",
+    "Referenz",
+    "Unterschied (FLIP-Heatmap)",
+    "0: gleich",
+    "1: sehr verschieden",
+    "Ziehen, um zwischen deinem Bild (links) und der Referenz (rechts) zu wechseln",
+    "deins",
+    "Referenz",
+    "Punkte",
+    "Szenen bestanden",
+    "Gesamt",
+    "Alle Aufgaben bestanden.",
+    "Bekannter Fehler",
+    "Derselbe bekannte Fehler wie oben",
+    "Bestandene Szenen",
+    "Versteckte Szenen werden bewertet, aber nicht gezeigt."};
+
+const char* verdict_class(Verdict v) {
+  switch (v) {
+    case Verdict::pass:
+      return "pass";
+    case Verdict::fail:
+      return "fail";
+    case Verdict::skipped:
+      return "skipped";
+    default:
+      return "error";
+  }
+}
+
+const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::error:
+      return "error";
+    case Severity::warning:
+      return "warning";
+    default:
+      return "note";
+  }
+}
+
+// The magma colours as a CSS gradient: the legend is the map itself.
+std::string legend_gradient() {
+  const auto& map = magma_colormap();
+  std::string css = "linear-gradient(to right";
+  for (int i = 0; i <= 16; ++i) {
+    const auto& c = map[static_cast<std::size_t>(std::min(255, i * 16))];
+    char stop[64];
+    std::snprintf(stop, sizeof stop, ", rgb(%d,%d,%d) %.2f%%", static_cast<int>(c[0] * 255 + 0.5f),
+                  static_cast<int>(c[1] * 255 + 0.5f), static_cast<int>(c[2] * 255 + 0.5f),
+                  std::min(100.0, i * 16 / 2.55));
+    css += stop;
+  }
+  return css + ")";
+}
+
+// A data: URL of a PNG file, or "" when it cannot be read.
+std::string png_data_url(const fs::path& file) {
+  if (file.empty()) return "";
+  auto bytes = read_file(file);
+  return bytes ? "data:image/png;base64," + base64(*bytes) : std::string();
+}
+
+// The lines of the source files that diagnostics point at, read once each.
+class SourceLines {
+ public:
+  // Lines [line - 2, line + 2] of the file, the pointed-at one marked; ""
+  // when the file or line is not there.
+  std::string excerpt(const std::string& file, int line) {
+    if (file.empty() || line <= 0) return "";
+    auto [it, inserted] = files_.try_emplace(file);
+    if (inserted) {
+      if (auto text = read_file(file)) {
+        std::istringstream in(*text);
+        std::string l;
+        while (std::getline(in, l)) {
+          if (!l.empty() && l.back() == '\r') l.pop_back();
+          it->second.push_back(std::move(l));
+        }
+      }
+    }
+    const auto& lines = it->second;
+    if (line > static_cast<int>(lines.size())) return "";
+    std::string out = "<pre class=source>";
+    for (int n = std::max(1, line - 2); n <= std::min<int>(lines.size(), line + 2); ++n) {
+      std::string text = lines[static_cast<std::size_t>(n - 1)];
+      if (text.size() > 300) text = text.substr(0, 300) + " ...";  // a generated monster line
+      out += std::string(n == line ? "<mark>" : "<span>") + "<b>" + std::to_string(n) + "</b>" +
+             esc(text) + (n == line ? "</mark>" : "</span>");  // block elements: no newline
+    }
+    return out + "</pre>";
+  }
+
+ private:
+  std::map<std::string, std::vector<std::string>> files_;
+};
+
+// `with_source`: show the lines it points at (once for several messages
+// about the same line).
+std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source) {
+  std::string where = d.file.empty() ? "" : d.file;
+  if (!where.empty() && d.line > 0) where += ":" + std::to_string(d.line);
+  std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
+  if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
+  out += "<span class=severity>" + std::string(severity_name(d.severity)) + "</span> ";
+  out += "<span class=message>" + esc(d.message) + "</span>";
+  if (with_source) out += sources.excerpt(d.file, d.line);
+  return out + "</div>\n";
+}
+
+std::string diagnostics_html(const Diagnostics& diagnostics, SourceLines& sources) {
+  std::string out;
+  const std::vector<Diagnostic> all(diagnostics.begin(), diagnostics.end());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const bool last_about_line =
+        i + 1 == all.size() || all[i + 1].file != all[i].file || all[i + 1].line != all[i].line;
+    out += diagnostic_html(all[i], sources, last_about_line);
+  }
+  return out;
+}
+
+std::string figure(const std::string& url, const std::string& caption, const std::string& alt) {
+  if (url.empty()) return "";
+  return "<figure><img src=\"" + url + "\" alt=\"" + esc(alt) + "\"><figcaption>" + esc(caption) +
+         "</figcaption></figure>";
+}
+
+std::string scene_card(const TaskResult& task, const SceneResult& scene, const Tolerance& tolerance,
+                       const SceneImages* images, const Words& words, bool german,
+                       std::vector<std::string>& hinted) {
+  std::string out = std::string("<article class=\"scene ") + (scene.passed ? "pass" : "fail") +
+                    "\" id=\"" + esc(task.task_id + "-" + scene.scene_id) + "\">";
+  out += std::string("<h3><span class=mark>") + (scene.passed ? "ok" : "FAIL") + "</span> " +
+         esc(scene.scene_id);
+  if (!scene.description.empty()) out += " <small>" + esc(scene.description) + "</small>";
+  out += "</h3>\n";
+  if (!scene.passed && scene.mistake) {
+    const bool repeated =
+        std::find(hinted.begin(), hinted.end(), scene.mistake->id) != hinted.end();
+    hinted.push_back(scene.mistake->id);
+    const std::string& hint =
+        german && !scene.mistake->hint_de.empty() ? scene.mistake->hint_de : scene.mistake->hint;
+    out += "<p class=hint><b>" + esc(repeated ? words.same_mistake : words.known_mistake) +
+           ":</b> " + esc(repeated ? scene.mistake->title : hint) + "</p>\n";
+  }
+  if (!scene.passed)
+    out += "<p class=difference>" + esc(describe_difference(scene, tolerance)) + "</p>\n";
+  if (images) {
+    const std::string student = png_data_url(images->student);
+    const std::string reference = png_data_url(images->reference);
+    const std::string heat = png_data_url(images->heatmap);
+    out += "<div class=figures>" +
+           figure(student, words.student, "student render of " + scene.scene_id) +
+           figure(reference, words.reference, "reference render of " + scene.scene_id) +
+           figure(heat, words.heatmap, "FLIP heat map of " + scene.scene_id);
+    if (!heat.empty()) {
+      out += "<div class=legend><div class=bar></div><span>" + esc(words.legend_same) +
+             "</span><span>" + esc(words.legend_different) + "</span></div>";
+    }
+    out += "</div>\n";
+    if (!student.empty() && !reference.empty()) {
+      out += "<div class=wipe><div class=stack><img class=under src=\"" + reference +
+             "\" alt=\"reference\"><img class=over src=\"" + student +
+             "\" alt=\"yours\"></div><label>" + esc(words.wipe) +
+             " <input type=range min=0 max=100 value=50></label> <button type=button "
+             "data-show=100>" +
+             esc(words.show_student) + "</button> <button type=button data-show=0>" +
+             esc(words.show_reference) + "</button></div>\n";
+    }
+  }
+  out += "<p class=stats>" + esc(scene_statistics(scene, tolerance)) + "</p>\n";
+  return out + "</article>\n";
+}
+
+const char* kStyle = R"css(
+:root { --pass: #1a7f37; --fail: #cf222e; --error: #8250df; --muted: #57606a; }
+body { font: 15px/1.45 system-ui, sans-serif; margin: 0 auto; max-width: 1180px; padding: 1em 1.5em 3em; color: #1f2328; }
+h1 { font-size: 1.5em; margin-bottom: 0.2em; }
+.meta { color: var(--muted); margin-top: 0; }
+.total { font-size: 1.2em; font-weight: 600; }
+nav ul { list-style: none; padding: 0; display: flex; flex-wrap: wrap; gap: 0.5em; }
+nav a { text-decoration: none; color: inherit; border: 1px solid #d0d7de; border-radius: 6px; padding: 0.2em 0.6em; display: inline-block; }
+.badge { font-weight: 700; font-size: 0.8em; border-radius: 4px; padding: 0.1em 0.45em; color: #fff; }
+.badge.pass { background: var(--pass); } .badge.fail { background: var(--fail); }
+.badge.error { background: var(--error); } .badge.skipped { background: var(--muted); }
+section.task { border-top: 2px solid #d0d7de; margin-top: 1.5em; }
+section.task h2 { display: flex; gap: 0.6em; align-items: baseline; flex-wrap: wrap; }
+.task-title { color: var(--muted); font-weight: normal; }
+h2 .task-title { font-size: 0.7em; }
+.diagnostic { border-left: 4px solid var(--fail); background: #fff8f8; padding: 0.4em 0.8em; margin: 0.5em 0; }
+.diagnostic.warning { border-color: #bf8700; background: #fffbea; }
+.diagnostic.note { border-color: var(--muted); background: #f6f8fa; }
+.severity { font-weight: 700; }
+pre.source { background: #f6f8fa; padding: 0.4em 0; overflow-x: auto; margin: 0.4em 0 0; }
+pre.source span, pre.source mark { display: block; padding: 0 0.8em; }
+pre.source mark { background: #ffd8d3; }
+pre.source b { display: inline-block; width: 3.5em; color: var(--muted); font-weight: normal; user-select: none; }
+article.scene { border: 1px solid #d0d7de; border-radius: 8px; padding: 0.2em 1em 0.6em; margin: 1em 0; }
+article.scene.fail { border-color: #ff8182; }
+article.scene h3 .mark { font-size: 0.8em; color: #fff; background: var(--fail); border-radius: 4px; padding: 0.05em 0.4em; }
+article.scene.pass h3 .mark { background: var(--pass); }
+article.scene h3 small { color: var(--muted); font-weight: normal; }
+.hint { background: #fff8c5; border-radius: 6px; padding: 0.5em 0.8em; }
+.figures { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 0.8em; align-items: start; }
+@media (max-width: 640px) { .figures { grid-template-columns: 1fr; } }
+figure { margin: 0; } figure img, .stack img { width: 100%; height: auto; image-rendering: pixelated; display: block; background: #000; }
+figcaption { color: var(--muted); font-size: 0.9em; text-align: center; }
+.legend { grid-column: 1 / -1; display: grid; grid-template-columns: 1fr 1fr; font-size: 0.85em; color: var(--muted); }
+.legend .bar { grid-column: 1 / -1; height: 12px; border-radius: 3px; background: LEGEND; }
+.legend span:last-child { text-align: right; }
+.wipe { margin-top: 0.8em; }
+.stack { position: relative; max-width: 512px; margin-bottom: 0.3em; }
+.stack img.over { position: absolute; left: 0; top: 0; }
+.wipe input { vertical-align: middle; width: 12em; }
+.stats { color: var(--muted); font-size: 0.85em; }
+ul.passing { color: var(--muted); }
+img.broken { outline: 3px dashed var(--fail); min-height: 3em; }
+)css";
+
+// Wipes between the student's render and the reference, and marks images
+// that fail to load (so that a broken page is visible, and a test can see it).
+const char* kScript = R"js(
+for (const wipe of document.querySelectorAll('.wipe')) {
+  const over = wipe.querySelector('img.over');
+  const range = wipe.querySelector('input');
+  const show = (v) => { range.value = v; over.style.clipPath = 'inset(0 ' + (100 - v) + '% 0 0)'; };
+  range.addEventListener('input', () => show(range.value));
+  for (const b of wipe.querySelectorAll('button')) b.addEventListener('click', () => show(b.dataset.show));
+  show(range.value);
+}
+window.addEventListener('load', () => {
+  let shown = 0, broken = 0;
+  for (const img of document.images) {
+    if (img.complete && img.naturalWidth > 0) { shown++; } else { broken++; img.classList.add('broken'); }
+  }
+  document.body.dataset.imagesShown = shown;
+  document.body.dataset.imagesBroken = broken;
+});
+)js";
+
+}  // namespace
+
+std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
+                        const HtmlOptions& options) {
+  const bool german = options.language == "de";
+  const Words& words = german ? kGerman : kEnglish;
+  SourceLines sources;
+  std::ostringstream out;
+  const std::string score = points(result.score()) + " / " + points(result.max_score());
+  out << "<!doctype html>\n<html lang=" << (german ? "de" : "en")
+      << "><head><meta charset=utf-8><meta name=viewport content=\"width=device-width\">"
+      << "<title>" << esc(sheet.title) << ": " << score << " " << words.points
+      << "</title>\n<style>";
+  std::string style = kStyle;
+  style.replace(style.find("LEGEND"), 6, legend_gradient());
+  out << style << "</style></head>\n<body>\n";
+  out << "<h1>" << esc(sheet.title) << "</h1>\n<p class=meta>" << esc(result.student_dir);
+  if (!result.renderer.empty()) out << " &middot; " << esc(result.renderer);
+  out << "</p>\n<p class=total>" << words.total << ": " << score << " " << words.points;
+  if (result.all_passed()) out << " &middot; " << words.every_task_passes;
+  out << "</p>\n";
+  out << diagnostics_html(result.diagnostics, sources);
+
+  out << "<nav><ul>";
+  for (const auto& task : result.tasks) {
+    out << "<li><a href=\"#task-" << esc(task.task_id) << "\"><span class=\"badge "
+        << verdict_class(task.verdict) << "\">" << verdict_name(task.verdict) << "</span> "
+        << esc(task.task_id) << " " << points(task.points) << "/" << points(task.max_points)
+        << "</a></li>";
+  }
+  out << "</ul></nav>\n";
+
+  bool any_hidden = false;
+  for (const auto& task : result.tasks) {
+    const TaskSpec* spec = sheet.find_task(task.task_id);
+    const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
+    const std::string title =
+        german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
+    out << "<section class=task id=\"task-" << esc(task.task_id) << "\"><h2>" << esc(task.task_id)
+        << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
+        << verdict_name(task.verdict) << "</span> <span>" << points(task.points) << " / "
+        << points(task.max_points) << " " << words.points << "</span>";
+    if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
+      out << " <span class=task-title>" << task.scenes_passed() << " / " << task.scenes.size()
+          << " " << words.scenes_pass << "</span>";
+    }
+    out << "</h2>\n<p class=task-title>" << esc(title) << "</p>\n";
+    out << diagnostics_html(task.diagnostics, sources);
+
+    std::vector<std::string> hinted;
+    std::vector<const SceneResult*> passing_without_images;
+    for (const auto& scene : task.scenes) {
+      any_hidden = any_hidden || scene.hidden;
+      if (!scene.rendered) continue;
+      auto it = images.find(scene_key(task, scene));
+      const SceneImages* scene_images = it == images.end() ? nullptr : &it->second;
+      if (scene.passed && !scene_images) {
+        passing_without_images.push_back(&scene);
+        continue;
+      }
+      out << scene_card(task, scene, tolerance, scene_images, words, german, hinted);
+    }
+    if (!passing_without_images.empty()) {
+      out << "<p>" << words.passing_scenes << ":</p><ul class=passing>";
+      for (const SceneResult* scene : passing_without_images) {
+        out << "<li>" << esc(scene->scene_id);
+        if (!scene->description.empty()) out << " (" << esc(scene->description) << ")";
+        out << " &middot; " << esc(scene_statistics(*scene, tolerance)) << "</li>";
+      }
+      out << "</ul>\n";
+    }
+    out << "</section>\n";
+  }
+  if (any_hidden) out << "<p class=meta>" << words.hidden_note << "</p>\n";
+  out << "<script>" << kScript << "</script>\n</body></html>\n";
+  return out.str();
+}
+
+}  // namespace sg
