@@ -113,14 +113,18 @@ int main(int argc, char** argv) {
   std::printf("%d submissions (%s scenes), --jobs %d: %.1f s, %.2f submissions per second\n",
               graded, public_only ? "public" : "public and hidden", jobs, run.seconds,
               graded / run.seconds);
-  std::printf("peak memory of one worker: %.0f MiB (max RSS)\n", peak_rss / 1024.0);
+  std::printf(
+      "peak memory of one worker: %.0f MiB (max RSS of a check, counting the pages it shares "
+      "with its server)\n",
+      peak_rss / 1024.0);
   std::printf(
       "time inside the children's grading: Mesa (compile + render) %.0f%%, harness (validate, "
       "references, FLIP, diagnosis) %.0f%%, GL context setup %.0f%%\n",
       100 * mesa / in_children, 100 * harness / in_children, 100 * setup / in_children);
   std::printf(
-      "(the rest of the wall time is process start-up, reading the sheet and writing "
-      "results: %.1f s of %.1f s per worker)\n",
+      "(the rest of the workers' time is unpacking and hashing submissions, forking the "
+      "checks from the prepared server, and writing images, reports and results: %.1f s of "
+      "%.1f s)\n",
       run.seconds * jobs - in_children, run.seconds * jobs);
   fs::remove_all(root);
   return 0;
