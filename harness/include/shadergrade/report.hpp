@@ -36,6 +36,8 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
 struct TerminalOptions {
   bool color = false;
   bool verbose = false;  // also list the statistics of passing scenes
+  bool quiet = false;    // only the tasks' lines, their compile messages and the total
+  bool german = false;   // task titles and hints in German
 };
 
 // The table a student reads: a line per task with verdict and points, per
@@ -60,6 +62,22 @@ struct HtmlOptions {
 // the statistics. Passing scenes without images are listed in one line each.
 std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
                         const HtmlOptions& options);
+
+// JUnit XML for CI servers: per task a testcase "build" (an <error> when it
+// does not build, with the compile messages) and a testcase per scene (a
+// <failure> with the hint or what differs, and GitLab's [[ATTACHMENT|path]]
+// naming the diff image in <system-out>).
+std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images);
+
+// GitHub Actions workflow commands, one line per compile message
+// (::error file=...,line=...,title=...::message, escaped as the runner
+// wants), at most `limit` of them (the runner shows ten per step), then a
+// ::notice counting the rest.
+std::string github_annotations(const CheckResult& result, std::size_t limit = 10);
+
+// Markdown for $GITHUB_STEP_SUMMARY: the points, a table of the tasks, and
+// the hints of the known mistakes found.
+std::string github_step_summary(const CheckResult& result, const SheetSpec& sheet);
 
 // The whole result, machine-readable (what a batch reads back from each
 // child): per task its verdict, points and messages, per scene whether it

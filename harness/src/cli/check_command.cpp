@@ -2,7 +2,9 @@
 #include "check_command.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -45,6 +47,19 @@ GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& she
   return options;
 }
 
+namespace {
+
+// On GitHub Actions: annotations on the student's files and lines, and the
+// summary the run's page shows.
+void report_to_github(const CheckResult& result, const SheetSpec& sheet) {
+  std::cout << github_annotations(result);
+  if (const char* summary = std::getenv("GITHUB_STEP_SUMMARY"); summary && *summary) {
+    std::ofstream(summary, std::ios::app) << github_step_summary(result, sheet);
+  }
+}
+
+}  // namespace
+
 int check_student(Grader& grader, const CheckRun& run) {
   const auto started = std::chrono::steady_clock::now();
   CheckResult result = [&] {
@@ -71,7 +86,10 @@ int check_student(Grader& grader, const CheckRun& run) {
   TerminalOptions terminal;
   terminal.color = use_color(run.color);
   terminal.verbose = run.verbose;
+  terminal.quiet = run.quiet;
+  terminal.german = run.language == "de";
   std::cout << terminal_report(result, grader.sheet(), images, terminal);
+  if (run.github) report_to_github(result, grader.sheet());
 
   if (run.verbose) {
     const PhaseTimes& t = grader.times();
@@ -88,6 +106,9 @@ int check_student(Grader& grader, const CheckRun& run) {
     html.language = run.language;
     if (!write_output(file, html_report(result, grader.sheet(), images, html))) return kExitSetup;
     std::cout << "report: " << display_path(file) << "\n";
+  }
+  if (!run.junit.empty() && !write_output(run.junit, junit_xml(result, grader.sheet(), images))) {
+    return kExitSetup;
   }
   if (!run.json.empty()) {
     auto json = gradescope_results(result, grader.sheet(), images);
@@ -146,6 +167,9 @@ Command add_check_command(CLI::App& app) {
   cmd->add_option("--html", opt->run.html_file,
                   "write a self-contained report.html (default: OUT/report.html)")
       ->expected(0, 1);
+  cmd->add_option("--junit", opt->run.junit,
+                  "write JUnit XML here: a testcase per task and scene, for CI servers");
+  cmd->add_flag("--quiet,-q", opt->run.quiet, "print only the tasks' verdicts and the total");
   cmd->add_option("--lang", opt->run.language,
                   "language of task titles, hints and report labels (messages stay English)")
       ->capture_default_str()
@@ -178,6 +202,8 @@ Command add_check_command(CLI::App& app) {
 
   return {cmd, [opt, cmd] {
             opt->run.html = cmd->count("--html") > 0;
+            const char* actions = std::getenv("GITHUB_ACTIONS");
+            opt->run.github = actions && std::string(actions) == "true";
             return run_check(*opt);
           }};
 }

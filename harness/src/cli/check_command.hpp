@@ -22,7 +22,10 @@ struct CheckRun {
   std::string grades;
   bool html = false;
   std::string html_file;  // default: OUT/report.html
+  std::string junit;
   std::string language = "en";
+  bool quiet = false;
+  bool github = false;  // on GitHub Actions: annotations and a step summary
   std::string images = "failing";
   std::string color = "auto";
   bool verbose = false;

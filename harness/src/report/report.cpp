@@ -245,9 +245,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << "   " << task.scenes_passed() << " of " << task.scenes.size() << " scenes";
     }
-    out << "   " << task.title << "\n";
+    const std::string title =
+        options.german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
+    out << "   " << title << "\n";
 
     for (const auto& d : task.diagnostics) out << "      " << d.to_string() << "\n";
+    if (options.quiet) continue;
     std::vector<std::string> hinted;  // known mistakes whose hint this task has shown
     for (const auto& scene : task.scenes) {
       if (!scene.rendered) continue;
@@ -260,9 +263,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
         // The hint in full once per task; later scenes only point back to it.
         const bool repeated =
             std::find(hinted.begin(), hinted.end(), scene.mistake->id) != hinted.end();
+        const std::string& hint = options.german && !scene.mistake->hint_de.empty()
+                                      ? scene.mistake->hint_de
+                                      : scene.mistake->hint;
         out << "         "
-            << style("33", repeated ? "Same known mistake as above: " + scene.mistake->title + "."
-                                    : scene.mistake->hint)
+            << style("33",
+                     repeated ? "Same known mistake as above: " + scene.mistake->title + "." : hint)
             << "\n";
         hinted.push_back(scene.mistake->id);
       }
