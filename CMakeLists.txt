@@ -10,8 +10,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SHADERGRADE_WERROR "Treat warnings as errors" OFF)
-option(SHADERGRADE_BUILD_TESTS "Build the tests" ON)
-option(SHADERGRADE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+# A student kit (`shadergrade kit`) has no tests/ and no bench/ folder: their
+# tests and benchmarks need the reference solutions. There both default to off.
+if(EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
+  set(shadergrade_full_repository ON)
+else()
+  set(shadergrade_full_repository OFF)
+endif()
+option(SHADERGRADE_BUILD_TESTS "Build the tests" ${shadergrade_full_repository})
+option(SHADERGRADE_BUILD_BENCHMARKS "Build the benchmark programs" ${shadergrade_full_repository})
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them).
 find_package(PkgConfig REQUIRED)
@@ -38,11 +45,11 @@ endif()
 
 add_subdirectory(harness)
 
-if(SHADERGRADE_BUILD_TESTS)
+if(SHADERGRADE_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()
 
-if(SHADERGRADE_BUILD_BENCHMARKS)
+if(SHADERGRADE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()

@@ -154,7 +154,9 @@ Command add_check_command(CLI::App& app) {
       app.add_subcommand("check",
                          "grade one student's shaders\n\nExamples:\n  shadergrade check\n"
                          "  shadergrade check --task phong --out out/\n"
-                         "  shadergrade check --student ~/sheet1 --json results.json");
+                         "  shadergrade check --student ~/sheet1 --json results.json\n"
+                         "  shadergrade check --html --lang de\n"
+                         "  shadergrade check --quiet --junit out/junit.xml");
   add_common(cmd, opt->common);
   cmd->add_option("--student", opt->run.student,
                   "the student's folder (default: the sheet's, student/sheet1)");

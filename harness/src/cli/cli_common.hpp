@@ -120,5 +120,6 @@ Command add_compare_command(CLI::App& app);
 Command add_calibrate_command(CLI::App& app);
 Command add_grade_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
+Command add_kit_command(CLI::App& app);
 
 }  // namespace sg::cli

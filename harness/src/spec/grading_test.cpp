@@ -33,7 +33,7 @@ scenes = ["hidden-ball"]
 tasks = ["gouraud", "phong"]
 from = "sphere-lowpoly"
 count = 2
-seed = 20261
+seed = 31337
 light_position = { min = [-3, 1, 1], max = [3, 4, 4] }
 shininess = { min = 8, max = 128 }
 )";
@@ -130,8 +130,8 @@ TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
   }
   const TaskSpec* phong = sheet->find_task("phong");
   const std::vector<std::string> phong_hidden(phong->scenes.end() - 3, phong->scenes.end());
-  EXPECT_EQ(phong_hidden, (std::vector<std::string>{"hidden-ball", "sphere-lowpoly-seed20261-1",
-                                                    "sphere-lowpoly-seed20261-2"}));
+  EXPECT_EQ(phong_hidden, (std::vector<std::string>{"hidden-ball", "sphere-lowpoly-seed31337-1",
+                                                    "sphere-lowpoly-seed31337-2"}));
   EXPECT_EQ(hidden_of(*sheet, *sheet->find_task("gouraud")).size(), 2u);
   EXPECT_TRUE(hidden_of(*sheet, *sheet->find_task("gamma")).empty());
 
@@ -144,7 +144,7 @@ TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
 
   // A drawn scene is its base with the varied keys replaced.
   const SceneSpec* base = sheet->find_scene("sphere-lowpoly");
-  const SceneSpec* drawn = sheet->find_scene("sphere-lowpoly-seed20261-1");
+  const SceneSpec* drawn = sheet->find_scene("sphere-lowpoly-seed31337-1");
   ASSERT_NE(drawn, nullptr);
   EXPECT_TRUE(drawn->hidden);
   EXPECT_EQ(drawn->line, line_with(kOverlay, "[[generate]]"));
@@ -152,9 +152,9 @@ TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
   EXPECT_EQ(drawn->light_color, base->light_color);
   EXPECT_EQ(drawn->kd, base->kd);
   EXPECT_NE(drawn->light_position, base->light_position);
-  EXPECT_NE(drawn->description.find("seed 20261"), std::string::npos) << drawn->description;
+  EXPECT_NE(drawn->description.find("seed 31337"), std::string::npos) << drawn->description;
   for (int i = 1; i <= 2; ++i) {
-    const SceneSpec* s = sheet->find_scene("sphere-lowpoly-seed20261-" + std::to_string(i));
+    const SceneSpec* s = sheet->find_scene("sphere-lowpoly-seed31337-" + std::to_string(i));
     ASSERT_NE(s, nullptr);
     EXPECT_GE(s->shininess, 8.0f);
     EXPECT_LT(s->shininess, 128.0f);
@@ -174,31 +174,31 @@ TEST(Grading, BakedImagesOfTheOverlayResolveAgainstIt) {
 TEST(Grading, TheSameSeedDrawsTheSameScenesAndAnotherSeedOthers) {
   auto a = parse(kOverlay);
   auto b = parse(kOverlay);
-  auto c = parse(replaced(kOverlay, "seed = 20261", "seed = 20262"));
+  auto c = parse(replaced(kOverlay, "seed = 31337", "seed = 31338"));
   ASSERT_TRUE(a.ok() && b.ok() && c.ok()) << c.diagnostics().to_string();
   for (int i = 1; i <= 2; ++i) {
     const std::string n = std::to_string(i);
-    const SceneSpec* sa = a->find_scene("sphere-lowpoly-seed20261-" + n);
-    const SceneSpec* sb = b->find_scene("sphere-lowpoly-seed20261-" + n);
-    const SceneSpec* sc = c->find_scene("sphere-lowpoly-seed20262-" + n);
+    const SceneSpec* sa = a->find_scene("sphere-lowpoly-seed31337-" + n);
+    const SceneSpec* sb = b->find_scene("sphere-lowpoly-seed31337-" + n);
+    const SceneSpec* sc = c->find_scene("sphere-lowpoly-seed31338-" + n);
     ASSERT_TRUE(sa && sb && sc);
     EXPECT_EQ(sa->canonical(), sb->canonical());
     EXPECT_NE(sa->light_position, sc->light_position);
     EXPECT_NE(sa->shininess, sc->shininess);
   }
-  EXPECT_NE(a->find_scene("sphere-lowpoly-seed20261-1")->light_position,
-            a->find_scene("sphere-lowpoly-seed20261-2")->light_position);
+  EXPECT_NE(a->find_scene("sphere-lowpoly-seed31337-1")->light_position,
+            a->find_scene("sphere-lowpoly-seed31337-2")->light_position);
 
   // Drawing more scenes, or varying one more key, leaves the values drawn
   // before as they were: a tutor can extend a set without changing it.
   auto more = parse(replaced(replaced(kOverlay, "count = 2", "count = 3"), "shininess = {",
                              "ks = { min = [0, 0, 0], max = [1, 1, 1] }\nshininess = {"));
   ASSERT_TRUE(more.ok()) << more.diagnostics().to_string();
-  for (const char* id : {"sphere-lowpoly-seed20261-1", "sphere-lowpoly-seed20261-2"}) {
+  for (const char* id : {"sphere-lowpoly-seed31337-1", "sphere-lowpoly-seed31337-2"}) {
     EXPECT_EQ(more->find_scene(id)->light_position, a->find_scene(id)->light_position) << id;
     EXPECT_EQ(more->find_scene(id)->shininess, a->find_scene(id)->shininess) << id;
   }
-  EXPECT_NE(more->find_scene("sphere-lowpoly-seed20261-3"), nullptr);
+  EXPECT_NE(more->find_scene("sphere-lowpoly-seed31337-3"), nullptr);
 }
 
 TEST(Grading, TheDrawIsPinnedToTheStandardsSequence) {
@@ -206,7 +206,7 @@ TEST(Grading, TheDrawIsPinnedToTheStandardsSequence) {
   // first three are 3499211612, 581869302 and 3890346734. Their top 24 bits
   // give the light position of the first scene: the same on every machine.
   auto sheet =
-      parse(replaced(replaced(kOverlay, "seed = 20261", "seed = 5489"),
+      parse(replaced(replaced(kOverlay, "seed = 31337", "seed = 5489"),
                      "min = [-3, 1, 1], max = [3, 4, 4]", "min = [0, 0, 0], max = [1, 1, 1]"));
   ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
   const SceneSpec* s = sheet->find_scene("sphere-lowpoly-seed5489-1");
@@ -310,11 +310,11 @@ TEST(Grading, AGeneratedIdThatIsTakenIsAnError) {
   std::string text = kOverlay;
   text +=
       "\n[[generate]]\ntasks = [\"phong\"]\nfrom = \"sphere-lowpoly\"\ncount = 1\n"
-      "seed = 20261\n";
+      "seed = 31337\n";
   auto sheet = parse(text);
   ASSERT_FALSE(sheet.ok());
   EXPECT_TRUE(has_error(sheet.diagnostics(), line_with(text, "[[generate]]", 2),
-                        "'sphere-lowpoly-seed20261-1' is taken"))
+                        "'sphere-lowpoly-seed31337-1' is taken"))
       << sheet.diagnostics().to_string();
 }
 
