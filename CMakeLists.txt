@@ -35,6 +35,7 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)  # the window of `shadergrade view`
 find_package(Threads REQUIRED)
 
 if(SHADERGRADE_BUILD_TESTS)

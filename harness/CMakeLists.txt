@@ -69,7 +69,7 @@ target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_batch 
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(shadergrade ${cli_sources})
-target_link_libraries(shadergrade PRIVATE shadergrade_lib CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(shadergrade PRIVATE shadergrade_lib CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
 target_compile_options(shadergrade PRIVATE ${SHADERGRADE_WARNINGS})
 target_compile_definitions(shadergrade PRIVATE SHADERGRADE_VERSION="${PROJECT_VERSION}")
 set_target_properties(shadergrade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

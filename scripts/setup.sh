@@ -19,11 +19,13 @@ packages=(
   libtinyobjloader-dev
   libxxhash-dev           # content hashes for the caches
   libarchive-dev          # unpacking students' .zip and .tar.gz submissions
+  libglfw3-dev            # the window of `shadergrade view`
   libgtest-dev
   libbenchmark-dev
 )
 test_packages=(
   chromium                # headless browser that loads report.html in the tests
+  xvfb xdotool            # a virtual display and key presses for the viewer's test
 )
 if [[ ${1:-} == --test ]]; then
   packages+=("${test_packages[@]}")

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       sg::cli::add_check_command(app),   sg::cli::add_bake_command(app),
       sg::cli::add_compare_command(app), sg::cli::add_calibrate_command(app),
       sg::cli::add_grade_command(app),   sg::cli::add_merge_command(app),
-      sg::cli::add_kit_command(app),
+      sg::cli::add_kit_command(app),     sg::cli::add_view_command(app),
   };
 
   if (argc == 1) {

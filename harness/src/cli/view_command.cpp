@@ -1,0 +1,445 @@
+// `shadergrade view TASK`: a window that shows the student's shader on a
+// scene while they work. Rendering takes the same path as a check (the
+// grader, OSMesa); the window (GLFW, a GLX context) only shows the images.
+// The two GL contexts live in one process and share Mesa's notion of "the
+// current context", so each side makes its own current before every use:
+// the grader's backend does so itself, and show() below releases and binds
+// the window's context (binding it again while GLX believes it current
+// would be skipped).
+//
+// Keys: 1 yours, 2 reference, 3 heat map, 4 split (yours | reference),
+// Tab the next view, R reload, P save what the window shows, Esc or Q quit.
+// Dragging orbits the camera; with Shift it moves the light; Home resets.
+#define GLFW_INCLUDE_GLEXT  // the PFNGL...PROC types of GL 3
+#include <GLFW/glfw3.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtx/rotate_vector.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "shadergrade/compare.hpp"
+#include "shadergrade/flip.hpp"
+#include "shadergrade/image.hpp"
+#include "shadergrade/spec.hpp"
+#include "shadergrade/text.hpp"
+
+namespace sg::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ViewOptions {
+  CommonOptions common;
+  std::string task;
+  std::string scene;
+  std::string student;
+  std::string out = "out";
+};
+
+enum class Mode { student, reference, heatmap, split };
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::student:
+      return "yours";
+    case Mode::reference:
+      return "reference";
+    case Mode::heatmap:
+      return "heatmap";
+    default:
+      return "split";
+  }
+}
+
+// The few GL functions the window needs, from the window's context (the
+// process also has OSMesa's, which must not be called on it).
+struct WindowGl {
+  // GL 1.x entry points have no PFN typedefs; their declarations give the types.
+  decltype(&::glGenTextures) GenTextures;
+  decltype(&::glBindTexture) BindTexture;
+  decltype(&::glTexImage2D) TexImage2D;
+  decltype(&::glTexParameteri) TexParameteri;
+  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers;
+  PFNGLBINDFRAMEBUFFERPROC BindFramebuffer;
+  PFNGLFRAMEBUFFERTEXTURE2DPROC FramebufferTexture2D;
+  PFNGLBLITFRAMEBUFFERPROC BlitFramebuffer;
+  decltype(&::glViewport) Viewport;
+  decltype(&::glClearColor) ClearColor;
+  decltype(&::glClear) Clear;
+  decltype(&::glReadPixels) ReadPixels;
+  decltype(&::glPixelStorei) PixelStorei;
+  decltype(&::glReadBuffer) ReadBuffer;
+
+  bool load() {
+    auto get = [](const char* name) { return glfwGetProcAddress(name); };
+    GenTextures = reinterpret_cast<decltype(GenTextures)>(get("glGenTextures"));
+    BindTexture = reinterpret_cast<decltype(BindTexture)>(get("glBindTexture"));
+    TexImage2D = reinterpret_cast<decltype(TexImage2D)>(get("glTexImage2D"));
+    TexParameteri = reinterpret_cast<decltype(TexParameteri)>(get("glTexParameteri"));
+    GenFramebuffers = reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(get("glGenFramebuffers"));
+    BindFramebuffer = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(get("glBindFramebuffer"));
+    FramebufferTexture2D =
+        reinterpret_cast<PFNGLFRAMEBUFFERTEXTURE2DPROC>(get("glFramebufferTexture2D"));
+    BlitFramebuffer = reinterpret_cast<PFNGLBLITFRAMEBUFFERPROC>(get("glBlitFramebuffer"));
+    Viewport = reinterpret_cast<decltype(Viewport)>(get("glViewport"));
+    ClearColor = reinterpret_cast<decltype(ClearColor)>(get("glClearColor"));
+    Clear = reinterpret_cast<decltype(Clear)>(get("glClear"));
+    ReadPixels = reinterpret_cast<decltype(ReadPixels)>(get("glReadPixels"));
+    PixelStorei = reinterpret_cast<decltype(PixelStorei)>(get("glPixelStorei"));
+    ReadBuffer = reinterpret_cast<decltype(ReadBuffer)>(get("glReadBuffer"));
+    return GenTextures && BindTexture && TexImage2D && TexParameteri && GenFramebuffers &&
+           BindFramebuffer && FramebufferTexture2D && BlitFramebuffer && Viewport && ClearColor &&
+           Clear && ReadPixels && PixelStorei && ReadBuffer;
+  }
+};
+
+std::int64_t modified_time(const fs::path& file) {
+  struct stat s {};
+  if (stat(file.c_str(), &s) != 0) return 0;
+  return static_cast<std::int64_t>(s.st_mtim.tv_sec) * 1000000000 + s.st_mtim.tv_nsec;
+}
+
+class Viewer {
+ public:
+  Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out)
+      : grader_(grader),
+        task_(task),
+        original_(scene),
+        scene_(std::move(scene)),
+        student_(std::move(student)),
+        out_(std::move(out)) {}
+
+  int run() {
+    if (!glfwInit()) {
+      std::cerr << "error: cannot open a window (no display? set DISPLAY, or run under xvfb-run)\n";
+      return kExitSetup;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    window_ = glfwCreateWindow(scene_.width, scene_.height, "shadergrade view", nullptr, nullptr);
+    if (!window_) {
+      std::cerr << "error: cannot create a window with an OpenGL 3.3 core context\n";
+      glfwTerminate();
+      return kExitSetup;
+    }
+    glfwMakeContextCurrent(window_);
+    if (!gl_.load()) {
+      std::cerr << "error: the window's OpenGL lacks the functions the viewer needs\n";
+      glfwTerminate();
+      return kExitSetup;
+    }
+    gl_.GenTextures(1, &texture_);
+    gl_.GenFramebuffers(1, &framebuffer_);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+      if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->key(key);
+    });
+    std::cout << "view: task '" << task_.id << "', scene '" << scene_.id
+              << "'. Keys: 1 yours, 2 reference, 3 heat map, 4 split, Tab next, R reload, P "
+                 "save, Esc quit; drag to orbit, Shift-drag moves the light, Home resets.\n"
+              << std::flush;
+
+    rebuild();
+    while (!glfwWindowShouldClose(window_)) {
+      glfwWaitEventsTimeout(0.25);  // also the pace of the file watch
+      drag();
+      if (student_changed()) {
+        std::cout << "view: reloading " << display_path(student_) << "\n" << std::flush;
+        rebuild();
+      }
+      if (dirty_) show();
+    }
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    return kExitPass;
+  }
+
+ private:
+  void key(int key) {
+    switch (key) {
+      case GLFW_KEY_1:
+        mode_ = Mode::student;
+        break;
+      case GLFW_KEY_2:
+        mode_ = Mode::reference;
+        break;
+      case GLFW_KEY_3:
+        mode_ = Mode::heatmap;
+        break;
+      case GLFW_KEY_4:
+        mode_ = Mode::split;
+        break;
+      case GLFW_KEY_TAB:
+        mode_ = static_cast<Mode>((static_cast<int>(mode_) + 1) % 4);
+        break;
+      case GLFW_KEY_R:
+        rebuild();
+        break;
+      case GLFW_KEY_HOME:
+        scene_.camera = original_.camera;
+        scene_.light_position = original_.light_position;
+        render();
+        break;
+      case GLFW_KEY_P:
+        pending_screenshot_ = true;
+        break;
+      case GLFW_KEY_ESCAPE:
+      case GLFW_KEY_Q:
+        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        break;
+      default:
+        return;
+    }
+    dirty_ = true;
+  }
+
+  // Orbits the camera (or with Shift the light) around the target.
+  void drag() {
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_, &x, &y);
+    const bool down = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (down && dragging_ && (x != last_x_ || y != last_y_)) {
+      const bool light = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                         glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+      const float yaw = static_cast<float>(x - last_x_) * -0.01f;
+      const float pitch = static_cast<float>(y - last_y_) * -0.01f;
+      glm::vec3& point = light ? scene_.light_position : scene_.camera.eye;
+      const glm::vec3 target = scene_.camera.target;
+      glm::vec3 offset = glm::rotate(point - target, yaw, scene_.camera.up);
+      const glm::vec3 side = glm::normalize(glm::cross(offset, scene_.camera.up));
+      const glm::vec3 tilted = glm::rotate(offset, pitch, side);
+      // Not over the pole: the view would flip.
+      if (std::abs(glm::dot(glm::normalize(tilted), glm::normalize(scene_.camera.up))) < 0.98f) {
+        offset = tilted;
+      }
+      point = target + offset;
+      render();
+    }
+    dragging_ = down;
+    last_x_ = x;
+    last_y_ = y;
+  }
+
+  bool student_changed() {
+    const std::int64_t now =
+        modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
+    if (now == stamp_) return false;
+    stamp_ = now;
+    return true;
+  }
+
+  // Compiles the student's shaders again; on an error the last good images stay.
+  void rebuild() {
+    stamp_ =
+        modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
+    render();
+  }
+
+  // A scene with the viewer's camera and light gets an id of its own: the
+  // grader keeps what it prepared and rendered per scene id.
+  SceneSpec current_scene() {
+    SceneSpec scene = scene_;
+    if (scene_.camera.eye != original_.camera.eye ||
+        scene_.light_position != original_.light_position) {
+      scene.id = original_.id + "@view" + std::to_string(++views_);
+    }
+    return scene;
+  }
+
+  void render() {
+    const SceneSpec scene = current_scene();
+    auto student = grader_.render(task_, scene, student_);
+    if (!student) {
+      print_diagnostics(student.diagnostics());
+      const auto& items = student.diagnostics().items();
+      std::string title = "shadergrade view: " + task_.id + " - compile error";
+      if (!items.empty() && items.front().line > 0) {
+        title += " (" + fs::path(items.front().file).filename().string() + ":" +
+                 std::to_string(items.front().line) + ")";
+      }
+      title_ = title + ", showing the last good version";
+      dirty_ = true;
+      return;
+    }
+    student_image_ = std::move(student.value());
+    auto reference = grader_.reference(task_, scene);
+    if (reference) {
+      reference_image_ = *reference->image;
+      have_reference_ = true;
+    } else {
+      // A kit has baked references of the scene's own camera only.
+      have_reference_ = false;
+    }
+    const Comparison c = have_reference_
+                             ? compare_images(reference_image_, student_image_, task_.tolerance)
+                             : Comparison{};
+    heatmap_ = have_reference_ ? magma_heatmap(c.flip)
+                               : Image(student_image_.width, student_image_.height, 0.0f);
+    std::string verdict = !have_reference_ ? "no reference for this view"
+                          : c.passed()     ? "passes"
+                                           : "differs";
+    title_ = "shadergrade view: " + task_.id + " / " + original_.id + " - " + verdict;
+    std::cout << "view: rendered; " << verdict << "\n" << std::flush;
+    dirty_ = true;
+  }
+
+  const Image& shown() {
+    switch (mode_) {
+      case Mode::student:
+        return student_image_;
+      case Mode::reference:
+        return have_reference_ ? reference_image_ : heatmap_;
+      case Mode::heatmap:
+        return heatmap_;
+      default:
+        split_ = student_image_;
+        if (have_reference_) {
+          for (int y = 0; y < split_.height; ++y) {
+            for (int x = split_.width / 2; x < split_.width; ++x) {
+              std::copy_n(reference_image_.pixel(x, y), 3, split_.pixel(x, y));
+            }
+          }
+        }
+        return split_;
+    }
+  }
+
+  void show() {
+    dirty_ = false;
+    // Release and bind: see the top of this file.
+    glfwMakeContextCurrent(nullptr);
+    glfwMakeContextCurrent(window_);
+    glfwSetWindowTitle(window_, (title_ + " [" + mode_name(mode_) + "]").c_str());
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.Viewport(0, 0, width, height);
+    gl_.ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+    const Image& image = shown();
+    if (!image.empty()) {
+      std::vector<unsigned char> bytes(image.pixels.size());
+      for (std::size_t i = 0; i < bytes.size(); ++i) {
+        bytes[i] =
+            static_cast<unsigned char>(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+      }
+      gl_.BindTexture(GL_TEXTURE_2D, texture_);
+      gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB,
+                     GL_UNSIGNED_BYTE, bytes.data());
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+      gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_,
+                               0);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      // Image rows run top-down, GL's bottom-up: the blit flips them.
+      gl_.BlitFramebuffer(0, 0, image.width, image.height, 0, height, width, 0, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    if (pending_screenshot_) save_screenshot(width, height);
+    glfwSwapBuffers(window_);
+  }
+
+  // What the window shows, read back from its back buffer.
+  void save_screenshot(int width, int height) {
+    pending_screenshot_ = false;
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(width) * height * 3);
+    gl_.ReadBuffer(GL_BACK);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width * 3; ++x) {
+        image.pixels[static_cast<std::size_t>(y) * width * 3 + x] =
+            bytes[static_cast<std::size_t>(height - 1 - y) * width * 3 + x] / 255.0f;
+      }
+    }
+    std::error_code ec;
+    fs::create_directories(out_, ec);
+    const fs::path file = out_ / ("view-" + task_.id + "-" + mode_name(mode_) + ".png");
+    Diagnostics d = write_image(image, file);
+    print_diagnostics(d);
+    if (!d.has_errors()) std::cout << "view: saved " << display_path(file) << "\n" << std::flush;
+  }
+
+  Grader& grader_;
+  const TaskSpec& task_;
+  const SceneSpec original_;
+  SceneSpec scene_;
+  fs::path student_, out_;
+  GLFWwindow* window_ = nullptr;
+  WindowGl gl_{};
+  unsigned texture_ = 0, framebuffer_ = 0;
+  Mode mode_ = Mode::student;
+  Image student_image_, reference_image_, heatmap_, split_;
+  bool have_reference_ = false;
+  std::string title_ = "shadergrade view";
+  bool dirty_ = true;
+  bool pending_screenshot_ = false;
+  bool dragging_ = false;
+  double last_x_ = 0, last_y_ = 0;
+  std::int64_t stamp_ = 0;
+  int views_ = 0;
+};
+
+int run_view(const ViewOptions& opt) {
+  auto sheet = load_sheet(opt.common.sheet);
+  if (!sheet) {
+    print_diagnostics(sheet.diagnostics());
+    return kExitSetup;
+  }
+  const TaskSpec* task = sheet->find_task(opt.task);
+  if (!task) {
+    std::vector<std::string> ids;
+    for (const auto& t : sheet->tasks) ids.push_back(t.id);
+    std::cerr << "error: no task '" << opt.task << "' in " << display_path(sheet->file)
+              << "; the tasks are " << join_names(ids) << "\n";
+    return kExitSetup;
+  }
+  const std::string scene_id = opt.scene.empty() ? task->scenes.front() : opt.scene;
+  const SceneSpec* scene = sheet->find_scene(scene_id);
+  if (!scene ||
+      std::find(task->scenes.begin(), task->scenes.end(), scene_id) == task->scenes.end()) {
+    std::cerr << "error: task '" << task->id << "' has no scene '" << scene_id
+              << "'; its scenes are " << join_names(task->scenes) << "\n";
+    return kExitSetup;
+  }
+  fs::path student = opt.student.empty() ? sheet->default_student_dir : fs::path(opt.student);
+  GraderOptions options = grader_options(opt.common);
+  options.cache_dir = fs::path(opt.out) / ".cache";
+  Grader grader(sheet.value(), options);
+  const TaskSpec* graded_task = grader.sheet().find_task(opt.task);
+  Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out);
+  return viewer.run();
+}
+
+}  // namespace
+
+Command add_view_command(CLI::App& app) {
+  auto opt = std::make_shared<ViewOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "view",
+      "show your shader on a scene in a window, reloaded whenever you save\n\n"
+      "Keys: 1 yours, 2 reference, 3 heat map, 4 split, Tab next, R reload, P save a\n"
+      "screenshot to OUT/, Esc quit. Drag to orbit the camera, Shift-drag to move the light.\n\n"
+      "Examples:\n  shadergrade view phong\n  shadergrade view normalmap --scene bumps-torus");
+  add_common(cmd, opt->common);
+  cmd->add_option("task", opt->task, "the task (e.g. phong)")->required();
+  cmd->add_option("--scene", opt->scene, "the scene (default: the task's first)");
+  cmd->add_option("--student", opt->student, "the student's folder (default: the sheet's)");
+  cmd->add_option("--out", opt->out, "folder for screenshots and the cache")->capture_default_str();
+  return {cmd, [opt] { return run_view(*opt); }};
+}
+
+}  // namespace sg::cli
