@@ -130,12 +130,29 @@ TEST_F(Viewer, ShowsYoursTheReferenceAndTheHeatMapAndReloadsOnSave) {
   EXPECT_GT(bright, 20);
   EXPECT_GT(dark, heat.width * heat.height / 2);
 
+  // Dragging orbits the camera: the render changes.
+  key("1");
+  const Image before = screenshot("yours");
+  for (const std::string& step :
+       std::vector<std::string>{"mousemove --window " + window_ + " 200 250", "mousedown 1",
+                                "mousemove --window " + window_ + " 260 255",
+                                "mousemove --window " + window_ + " 320 260", "mouseup 1"}) {
+    ASSERT_EQ(run_command(x("xdotool " + step)).exit_code, 0) << step;
+    std::this_thread::sleep_for(150ms);
+  }
+  std::this_thread::sleep_for(1s);
+  const Image orbited = screenshot("yours");
+  EXPECT_FALSE(compare_images(before, orbited, Tolerance{}).passed()) << "the view moved";
+
   // Saved broken: the title says so and names the line; the last good
-  // image stays. Saved fixed (the reference solution): it passes.
+  // version still draws. Saved fixed (the reference solution): it passes.
   std::ofstream(student_.path() / "phong.frag") << "#version 330 core\nvoid main() { oops }\n";
   EXPECT_TRUE(wait_for([&] {
     return title().find("compile error (phong.frag:2)") != std::string::npos;
   })) << title();
+  key("Home");  // back at the scene's camera, drawn with the last good version
+  std::this_thread::sleep_for(1s);
+  EXPECT_TRUE(compare_images(before, screenshot("yours"), Tolerance{}).passed());
   fs::copy_file(reference1_dir() / "phong.frag", student_.path() / "phong.frag",
                 fs::copy_options::overwrite_existing);
   fs::copy_file(reference1_dir() / "phong.vert", student_.path() / "phong.vert",

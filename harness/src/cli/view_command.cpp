@@ -143,6 +143,12 @@ class Viewer {
     glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
       if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->key(key);
     });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+      static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_button(button, action, mods);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
+    });
     std::cout << "view: task '" << task_.id << "', scene '" << scene_.id
               << "'. Keys: 1 yours, 2 reference, 3 heat map, 4 split, Tab next, R reload, P "
                  "save, Esc quit; drag to orbit, Shift-drag moves the light, Home resets.\n"
@@ -202,31 +208,41 @@ class Viewer {
     dirty_ = true;
   }
 
-  // Orbits the camera (or with Shift the light) around the target.
-  void drag() {
-    double x = 0, y = 0;
-    glfwGetCursorPos(window_, &x, &y);
-    const bool down = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-    if (down && dragging_ && (x != last_x_ || y != last_y_)) {
-      const bool light = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                         glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-      const float yaw = static_cast<float>(x - last_x_) * -0.01f;
-      const float pitch = static_cast<float>(y - last_y_) * -0.01f;
-      glm::vec3& point = light ? scene_.light_position : scene_.camera.eye;
-      const glm::vec3 target = scene_.camera.target;
-      glm::vec3 offset = glm::rotate(point - target, yaw, scene_.camera.up);
-      const glm::vec3 side = glm::normalize(glm::cross(offset, scene_.camera.up));
-      const glm::vec3 tilted = glm::rotate(offset, pitch, side);
-      // Not over the pole: the view would flip.
-      if (std::abs(glm::dot(glm::normalize(tilted), glm::normalize(scene_.camera.up))) < 0.98f) {
-        offset = tilted;
-      }
-      point = target + offset;
-      render();
+  // Mouse events are collected by the callbacks and applied once per turn
+  // of the loop, so a quick drag (many events in one batch) is not lost.
+  void on_button(int button, int action, int mods) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    dragging_ = action == GLFW_PRESS;
+    drag_light_ = (mods & GLFW_MOD_SHIFT) != 0;
+    glfwGetCursorPos(window_, &last_x_, &last_y_);
+  }
+
+  void on_cursor(double x, double y) {
+    if (dragging_) {
+      pending_x_ += x - last_x_;
+      pending_y_ += y - last_y_;
     }
-    dragging_ = down;
     last_x_ = x;
     last_y_ = y;
+  }
+
+  // Orbits the camera (or with Shift the light) around the target.
+  void drag() {
+    if (pending_x_ == 0 && pending_y_ == 0) return;
+    const float yaw = static_cast<float>(pending_x_) * -0.01f;
+    const float pitch = static_cast<float>(pending_y_) * -0.01f;
+    pending_x_ = pending_y_ = 0;
+    glm::vec3& point = drag_light_ ? scene_.light_position : scene_.camera.eye;
+    const glm::vec3 target = scene_.camera.target;
+    glm::vec3 offset = glm::rotate(point - target, yaw, scene_.camera.up);
+    const glm::vec3 side = glm::normalize(glm::cross(offset, scene_.camera.up));
+    const glm::vec3 tilted = glm::rotate(offset, pitch, side);
+    // Not over the pole: the view would flip.
+    if (std::abs(glm::dot(glm::normalize(tilted), glm::normalize(scene_.camera.up))) < 0.98f) {
+      offset = tilted;
+    }
+    point = target + offset;
+    render();
   }
 
   bool student_changed() {
@@ -255,40 +271,56 @@ class Viewer {
     return scene;
   }
 
+  // The shaders of the last version that built, kept so that orbiting and
+  // moving the light still work while the student's file is broken.
+  fs::path last_good() const { return out_ / ".view-last-good" / task_.id; }
+
+  void keep_as_last_good() {
+    std::error_code ec;
+    fs::create_directories(last_good(), ec);
+    for (const auto& file : {task_.vertex_file, task_.fragment_file}) {
+      fs::copy_file(student_ / file, last_good() / file, fs::copy_options::overwrite_existing, ec);
+    }
+    have_last_good_ = !ec;
+  }
+
   void render() {
     const SceneSpec scene = current_scene();
-    auto student = grader_.render(task_, scene, student_);
-    if (!student) {
-      print_diagnostics(student.diagnostics());
-      const auto& items = student.diagnostics().items();
-      std::string title = "shadergrade view: " + task_.id + " - compile error";
-      if (!items.empty() && items.front().line > 0) {
-        title += " (" + fs::path(items.front().file).filename().string() + ":" +
-                 std::to_string(items.front().line) + ")";
-      }
-      title_ = title + ", showing the last good version";
-      dirty_ = true;
-      return;
-    }
-    student_image_ = std::move(student.value());
-    auto reference = grader_.reference(task_, scene);
-    if (reference) {
-      reference_image_ = *reference->image;
-      have_reference_ = true;
+    auto drawn = grader_.render(task_, scene, student_);
+    if (drawn) {
+      keep_as_last_good();
+      compile_error_.clear();
     } else {
-      // A kit has baked references of the scene's own camera only.
-      have_reference_ = false;
+      // Printed once per new error, not again for every step of a drag.
+      const std::string messages = drawn.diagnostics().to_string();
+      if (messages != last_messages_) print_diagnostics(drawn.diagnostics());
+      last_messages_ = messages;
+      const auto& items = drawn.diagnostics().items();
+      compile_error_ = "compile error";
+      if (!items.empty() && items.front().line > 0) {
+        compile_error_ += " (" + fs::path(items.front().file).filename().string() + ":" +
+                          std::to_string(items.front().line) + ")";
+      }
+      if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
     }
-    const Comparison c = have_reference_
-                             ? compare_images(reference_image_, student_image_, task_.tolerance)
-                             : Comparison{};
-    heatmap_ = have_reference_ ? magma_heatmap(c.flip)
-                               : Image(student_image_.width, student_image_.height, 0.0f);
-    std::string verdict = !have_reference_ ? "no reference for this view"
-                          : c.passed()     ? "passes"
-                                           : "differs";
-    title_ = "shadergrade view: " + task_.id + " / " + original_.id + " - " + verdict;
-    std::cout << "view: rendered; " << verdict << "\n" << std::flush;
+    std::string verdict = "nothing to show yet";
+    if (drawn) {
+      student_image_ = std::move(drawn.value());
+      auto reference = grader_.reference(task_, scene);
+      // A kit has baked references of the scene's own camera only.
+      have_reference_ = reference.ok();
+      if (have_reference_) reference_image_ = *reference->image;
+      const Comparison c = have_reference_
+                               ? compare_images(reference_image_, student_image_, task_.tolerance)
+                               : Comparison{};
+      heatmap_ = have_reference_ ? magma_heatmap(c.flip)
+                                 : Image(student_image_.width, student_image_.height, 0.0f);
+      verdict = !have_reference_ ? "no reference for this view" : c.passed() ? "passes" : "differs";
+    }
+    title_ =
+        "shadergrade view: " + task_.id + " / " + original_.id + " - " +
+        (compile_error_.empty() ? verdict : compile_error_ + ", showing the last good version");
+    if (compile_error_.empty()) std::cout << "view: rendered; " << verdict << "\n" << std::flush;
     dirty_ = true;
   }
 
@@ -384,11 +416,16 @@ class Viewer {
   Mode mode_ = Mode::student;
   Image student_image_, reference_image_, heatmap_, split_;
   bool have_reference_ = false;
+  bool have_last_good_ = false;
+  std::string compile_error_;  // what the title says while the student's files do not build
+  std::string last_messages_;
   std::string title_ = "shadergrade view";
   bool dirty_ = true;
   bool pending_screenshot_ = false;
   bool dragging_ = false;
+  bool drag_light_ = false;
   double last_x_ = 0, last_y_ = 0;
+  double pending_x_ = 0, pending_y_ = 0;
   std::int64_t stamp_ = 0;
   int views_ = 0;
 };
