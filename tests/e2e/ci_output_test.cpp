@@ -12,26 +12,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 // Reference shaders, phong with a known mistake, and gamma with `gamma_frag`,
 // in a folder whose name has a comma and a colon (both need escaping).
 fs::path make_student(const fs::path& root, const std::string& gamma_frag) {
   const fs::path dir = root / "repo,with:odd name";
   fs::create_directories(dir);
-  for (const auto& source :
-       {reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"}) {
-    for (const auto& file : fs::directory_iterator(source)) {
-      if (file.is_regular_file()) {
-        fs::copy_file(file.path(), dir / file.path().filename(),
-                      fs::copy_options::overwrite_existing);
-      }
-    }
-  }
+  copy_shaders({reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"}, dir);
   std::ofstream(dir / "gamma.frag") << gamma_frag;
   return dir;
 }
@@ -50,15 +36,15 @@ TEST(JunitReport, HasATestcasePerTaskAndSceneWithFailuresErrorsAndAttachments) {
   const std::string xml = read_file(junit).value_or("");
   ASSERT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0), 0u) << xml;
   // Four build testcases; the scenes of three built tasks; gamma's build errs.
-  EXPECT_EQ(count(xml, "name=\"build\""), 4);
-  EXPECT_EQ(count(xml, "<error type=\"error\""), 1);
+  EXPECT_EQ(occurrences(xml, "name=\"build\""), 4);
+  EXPECT_EQ(occurrences(xml, "<error type=\"error\""), 1);
   EXPECT_NE(xml.find("undeclared identifier"), std::string::npos);
-  const int failures = count(xml, "<failure ");
+  const int failures = occurrences(xml, "<failure ");
   EXPECT_GT(failures, 0);
   EXPECT_NE(xml.find("failures=\"" + std::to_string(failures) + "\""), std::string::npos);
   EXPECT_NE(xml.find("classname=\"sheet1.phong\" name=\"knot\"><failure"), std::string::npos);
   // Each failure's diff image, for GitLab, and the file is there.
-  EXPECT_EQ(count(xml, "[[ATTACHMENT|"), failures);
+  EXPECT_EQ(occurrences(xml, "[[ATTACHMENT|"), failures);
   const auto at = xml.find("[[ATTACHMENT|") + 13;
   const fs::path image = xml.substr(at, xml.find("]]", at) - at);
   EXPECT_TRUE(fs::exists(fs::path(source_dir()) / image) || fs::exists(image)) << image;
@@ -95,7 +81,7 @@ TEST(GithubActions, StaysWithinTheRunnersLimitOfTenAnnotations) {
   CommandResult r = run_shadergrade(
       "check --student '" + student.string() + "' --out '" + (root.path() / "out").string() + "'",
       "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=/dev/null");
-  EXPECT_EQ(count(r.output, "\n::error "), 10) << r.output;
+  EXPECT_EQ(occurrences(r.output, "\n::error "), 10) << r.output;
   EXPECT_NE(r.output.find("::notice title=shadergrade::2 more messages"), std::string::npos)
       << r.output;
 }

@@ -51,6 +51,24 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+void copy_shaders(const std::vector<std::filesystem::path>& from, const std::filesystem::path& to) {
+  std::filesystem::create_directories(to);
+  for (const auto& dir : from) {
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (e.is_regular_file()) {
+        std::filesystem::copy_file(e.path(), to / e.path().filename(),
+                                   std::filesystem::copy_options::overwrite_existing);
+      }
+    }
+  }
+}
+
 CommandResult run_command(const std::string& command) {
   CommandResult result;
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");

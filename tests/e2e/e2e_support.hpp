@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/spec.hpp"
@@ -41,6 +42,14 @@ struct CommandResult {
   int exit_code = -1;
   std::string output;  // stdout and stderr together
 };
+
+// How often `what` occurs in `text`.
+int occurrences(const std::string& text, const std::string& what);
+
+// Copies the files (not the folders) of each folder in turn into `to`,
+// later ones replacing earlier ones: a student made of the reference
+// solutions and, say, one known mistake's shaders.
+void copy_shaders(const std::vector<std::filesystem::path>& from, const std::filesystem::path& to);
 
 // Runs a shell command line; its stdout and stderr together.
 CommandResult run_command(const std::string& command);

@@ -20,16 +20,6 @@ namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& p) { return read_file(p).value_or(std::string()); }
 
-void copy_shaders(const fs::path& from, const fs::path& to) {
-  fs::create_directories(to);
-  for (const auto& entry : fs::directory_iterator(from)) {
-    if (entry.is_regular_file()) {
-      fs::copy_file(entry.path(), to / entry.path().filename(),
-                    fs::copy_options::overwrite_existing);
-    }
-  }
-}
-
 // A .zip of the files of `from`, as the folder `inside`.
 void zip_folder(const fs::path& from, const std::string& inside, const fs::path& zip) {
   archive* a = archive_write_new();
@@ -62,28 +52,28 @@ std::string phong_with(const std::string& statements, const std::string& output)
 // The batch every test grades.
 void make_batch(const fs::path& dir) {
   const fs::path reference = reference1_dir();
-  copy_shaders(reference, dir / "alice");  // correct
+  copy_shaders({reference}, dir / "alice");  // correct
   // bob: the phong shaders of a known mistake, packed as a .tar.gz of sheet1/.
   const fs::path bob = dir / ".bob-staging/sheet1";
-  copy_shaders(reference, bob);
-  copy_shaders(reference / "mistakes/phong/not-renormalised", bob);
+  copy_shaders({reference}, bob);
+  copy_shaders({reference / "mistakes/phong/not-renormalised"}, bob);
   ASSERT_EQ(std::system(("tar -czf '" + (dir / "bob.tar.gz").string() + "' -C '" +
                          (dir / ".bob-staging").string() + "' sheet1")
                             .c_str()),
             0);
   fs::remove_all(dir / ".bob-staging");
-  copy_shaders(reference, dir / "carol");  // gamma does not compile
+  copy_shaders({reference}, dir / "carol");  // gamma does not compile
   std::ofstream(dir / "carol/gamma.frag") << "#version 330 core\nvoid main() { oops }\n";
-  fs::create_directories(dir / "dave");  // submitted nothing
-  copy_shaders(reference, dir / "eve");  // phong never ends
+  fs::create_directories(dir / "dave");    // submitted nothing
+  copy_shaders({reference}, dir / "eve");  // phong never ends
   std::ofstream(dir / "eve/phong.frag") << phong_with(
       "    float k = 0.0;\n"
       "    while (uShininess > 0.0) { k += 1.0; if (k < -1.0) break; }\n",
       "vec4(color + k, 1.0)");
-  copy_shaders(reference, dir / "Doe_Frank_fdoe_sheet1");  // an LMS download's name
+  copy_shaders({reference}, dir / "Doe_Frank_fdoe_sheet1");  // an LMS download's name
   // heidi: an expression 30000 terms deep, which glslang accepts and Mesa's
   // compiler recurses on until its stack (8 MiB by default) overflows.
-  copy_shaders(reference, dir / "heidi");
+  copy_shaders({reference}, dir / "heidi");
   std::string deep = "color.r";
   for (int i = 1; i < 30000; ++i) deep += "+color.r";
   std::ofstream(dir / "heidi/phong.frag")
@@ -92,10 +82,11 @@ void make_batch(const fs::path& dir) {
   zip_folder(reference, "sheet1", dir / "ivan.zip");
 }
 
+// A time limit of 5 s keeps the endless loop's cost down.
 std::string grade_args(const fs::path& submissions, const fs::path& out,
-                       const std::string& extra = "") {
-  return "grade '" + submissions.string() + "' --public-only --jobs 2 --time-limit 5 --out '" +
-         out.string() + "' " + extra;
+                       const std::string& extra = "", int time_limit = 5) {
+  return "grade '" + submissions.string() + "' --public-only --jobs 2 --time-limit " +
+         std::to_string(time_limit) + " --out '" + out.string() + "' " + extra;
 }
 
 // The rows of a CSV by their first field.
@@ -184,7 +175,7 @@ TEST_F(GradeCommand, ARegradeWithDiffListsWhoMovedAndWhy) {
   TempDir batch, out;
   fs::copy(batch_->path(), batch.path(), fs::copy_options::recursive);
   fs::copy(out_->path(), out.path(), fs::copy_options::recursive);
-  copy_shaders(reference1_dir() / "mistakes/phong/light-reversed", batch.path() / "alice");
+  copy_shaders({reference1_dir() / "mistakes/phong/light-reversed"}, batch.path() / "alice");
   CommandResult r = run_shadergrade(grade_args(batch.path(), out.path()) + " --diff '" +
                                     out_->path().string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -249,14 +240,17 @@ TEST_F(GradeCommand, ShardsTogetherGradeEveryoneOnceAndMergeToOneRun) {
 // child may have is that task's error, and the rest of the batch is graded.
 TEST(GradeCommandLimits, AShaderThatExhaustsMemoryIsAnErrorAndTheOthersAreGraded) {
   TempDir batch, out;
-  copy_shaders(reference1_dir(), batch.path() / "judy");
-  copy_shaders(reference1_dir(), batch.path() / "grace");
+  copy_shaders({reference1_dir()}, batch.path() / "judy");
+  copy_shaders({reference1_dir()}, batch.path() / "grace");
   // LLVM needs gigabytes to compile this array.
   std::ofstream(batch.path() / "grace/phong.frag") << phong_with(
       "    float big[20000000];\n"
       "    for (int i = 0; i < 3; ++i) big[i * 7919 + int(gl_FragCoord.x)] = color.r;\n",
       "vec4(color + big[int(gl_FragCoord.y)], 1.0)");
-  CommandResult r = run_shadergrade(grade_args(batch.path(), out.path(), "--memory-limit 1024"));
+  // A loaded machine may take more than 5 s to exhaust the memory; the time
+  // limit is not what this test is about.
+  CommandResult r =
+      run_shadergrade(grade_args(batch.path(), out.path(), "--memory-limit 1024", 60));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto book = rows(read_text(out.path() / "gradebook.csv"));
   EXPECT_EQ(book.at("judy"), "judy,10.00,10.00,10.00,10.00,40.00");

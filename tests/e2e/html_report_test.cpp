@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 // A student with a passing task, a known mistake, and a compile error.
 class HtmlReport : public ::testing::Test {
  protected:
@@ -28,15 +22,7 @@ class HtmlReport : public ::testing::Test {
     student_ = new TempDir;
     out_ = new TempDir;
     const fs::path dir = student_->path();
-    for (const auto& source :
-         {reference1_dir(), reference1_dir() / "mistakes/phong/light-reversed"}) {
-      for (const auto& file : fs::directory_iterator(source)) {
-        if (file.is_regular_file()) {
-          fs::copy_file(file.path(), dir / file.path().filename(),
-                        fs::copy_options::overwrite_existing);
-        }
-      }
-    }
+    copy_shaders({reference1_dir(), reference1_dir() / "mistakes/phong/light-reversed"}, dir);
     std::ofstream(dir / "gamma.frag") << "#version 330 core\nout vec4 fragColor;\nvoid main() {\n  "
                                          "fragColor = vec4(N, 1.0);\n}\n";
     result_ = new CommandResult(run_shadergrade("check --student '" + dir.string() + "' --out '" +
@@ -69,8 +55,8 @@ TEST_F(HtmlReport, IsSelfContained) {
   // Nothing is fetched: every image is a data: URL, and nothing links out.
   const std::regex external(R"re((src|href)="(?!data:|#))re");
   EXPECT_FALSE(std::regex_search(*html_, external));
-  EXPECT_EQ(count(*html_, "<link"), 0);
-  EXPECT_GT(count(*html_, "src=\"data:image/png;base64,"), 0);
+  EXPECT_EQ(occurrences(*html_, "<link"), 0);
+  EXPECT_GT(occurrences(*html_, "src=\"data:image/png;base64,"), 0);
 }
 
 TEST_F(HtmlReport, ShowsVerdictsHintsAndTheOffendingSourceLine) {
@@ -82,8 +68,8 @@ TEST_F(HtmlReport, ShowsVerdictsHintsAndTheOffendingSourceLine) {
   EXPECT_NE(html_->find("<mark><b>4</b>  fragColor = vec4(N, 1.0);</mark>"), std::string::npos)
       << "the offending line, marked";
   // Each failing scene with images has the wipe and the heat map's legend.
-  EXPECT_EQ(count(*html_, "class=wipe"), count(*html_, "class=legend"));
-  EXPECT_GT(count(*html_, "class=wipe"), 0);
+  EXPECT_EQ(occurrences(*html_, "class=wipe"), occurrences(*html_, "class=legend"));
+  EXPECT_GT(occurrences(*html_, "class=wipe"), 0);
 }
 
 TEST_F(HtmlReport, CanBeHadInGerman) {
@@ -108,7 +94,7 @@ TEST_F(HtmlReport, LooksRightInARealBrowser) {
   std::smatch shown;
   ASSERT_TRUE(std::regex_search(dom.output, shown, std::regex(R"re(data-images-shown="(\d+)")re")))
       << dom.output.substr(0, 2000);
-  EXPECT_EQ(std::stoi(shown[1]), count(*html_, "<img ")) << "every image shows";
+  EXPECT_EQ(std::stoi(shown[1]), occurrences(*html_, "<img ")) << "every image shows";
   EXPECT_NE(dom.output.find("data-images-broken=\"0\""), std::string::npos);
   EXPECT_EQ(dom.output.find(":CONSOLE"), std::string::npos) << "no console messages:\n"
                                                             << dom.output.substr(0, 4000);

@@ -86,15 +86,8 @@ TEST_F(Kit, HoldsNoSolutionsNoTestsAndNoHiddenScenes) {
 TEST_F(Kit, ChecksAgainstItsBakedImagesAndNamesMistakes) {
   ASSERT_EQ(made_->exit_code, 0) << made_->output;
   TempDir student, out;
-  for (const auto& source :
-       {reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"}) {
-    for (const auto& e : fs::directory_iterator(source)) {
-      if (e.is_regular_file()) {
-        fs::copy_file(e.path(), student.path() / e.path().filename(),
-                      fs::copy_options::overwrite_existing);
-      }
-    }
-  }
+  copy_shaders({reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"},
+               student.path());
   CommandResult r = run_shadergrade("check --sheet '" + (kit() / "exercises/sheet1").string() +
                                     "' --student '" + student.path().string() + "' --out '" +
                                     out.path().string() + "' --images none");

@@ -45,15 +45,8 @@ class Viewer : public ::testing::Test {
     ASSERT_GT(xvfb_, 0);
     ASSERT_TRUE(wait_for([&] { return fs::exists("/tmp/.X11-unix/X" + display_.substr(1)); }));
     // The student: the reference shaders with phong's known mistake.
-    for (const auto& source :
-         {reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"}) {
-      for (const auto& e : fs::directory_iterator(source)) {
-        if (e.is_regular_file()) {
-          fs::copy_file(e.path(), student_.path() / e.path().filename(),
-                        fs::copy_options::overwrite_existing);
-        }
-      }
-    }
+    copy_shaders({reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"},
+                 student_.path());
     viewer_ = start(x("exec timeout 120 '" + std::string(SHADERGRADE_BINARY) +
                       "' view phong --scene knot --student '" + student_.path().string() +
                       "' --out '" + out_.path().string() + "'"));

@@ -7,33 +7,14 @@
 #include <set>
 
 #include "shadergrade/batch.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg {
 
 namespace {
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+// Student ids and file names come from the submissions: escaped and made valid UTF-8.
+std::string escape(const std::string& text) { return markup_escape(text); }
 
 std::string fixed(const char* fmt, double v) {
   char buf[64];
