@@ -101,12 +101,6 @@ std::string_view read_word(std::string_view t, std::size_t& i) {
   return t.substr(start, i - start);
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // "#line N" would make glslang report lines other than the file's own, which
 // are what a student needs; the directive has no other effect worth keeping.
 void blank_line_directives(std::string& t) {

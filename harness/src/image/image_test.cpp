@@ -323,7 +323,7 @@ TEST(ImageHelpers, QuantizeTo8BitRoundsLikeStdRound) {
   // 0.5 / 255 among them, and random values.
   std::vector<float> values;
   for (int k = 0; k < 256; ++k) {
-    const float mid = (k + 0.5f) / 255.0f;
+    const float mid = (static_cast<float>(k) + 0.5f) / 255.0f;
     values.push_back(mid);
     values.push_back(std::nextafter(mid, 0.0f));
     values.push_back(std::nextafter(mid, 1.0f));
