@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 
 namespace sg {
@@ -65,6 +66,62 @@ StudentGrade sample(const std::string& id, double phong) {
               {"not-renormalised"},
               ""}};
   return g;
+}
+
+TEST(RunForked, RunsTheBodyInAChildWithItsOutputAndLimits) {
+  const ChildOutcome ok = run_forked(
+      [] {
+        std::printf("from the child\n");
+        return 4;
+      },
+      {});
+  EXPECT_TRUE(ok.started);
+  EXPECT_EQ(ok.exit_code, 4);
+  EXPECT_EQ(ok.output, "from the child\n");
+  ChildLimits limits;
+  limits.wall_seconds = 0.3;
+  const ChildOutcome slow = run_forked(
+      [] {
+        for (;;) pause();
+        return 0;
+      },
+      limits);
+  EXPECT_TRUE(slow.killed_for_time);
+}
+
+// A check server that cannot start says why and is given up on, so that
+// the batch grades in fresh processes instead.
+TEST(CheckServer, ThatNeverGetsReadyIsNotStartedAndSaysWhy) {
+  CheckServer server({"/bin/sh", "-c", "echo not-json"});
+  CheckRequest request;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const ChildOutcome o = server.check(request);
+    EXPECT_FALSE(o.started);
+  }
+  EXPECT_NE(server.why_not().find("ended before it was ready"), std::string::npos)
+      << server.why_not();
+}
+
+TEST(CheckServer, ProtocolRoundTripsRequestsAndOutcomes) {
+  CheckRequest request;
+  request.student = "s";
+  request.out = "o";
+  request.tasks = {"phong"};
+  request.limits.wall_seconds = 7;
+  request.limits.memory_bytes = 1 << 30;
+  const CheckRequest back = check_request_from_json(to_json(request));
+  EXPECT_EQ(back.student, "s");
+  EXPECT_EQ(back.tasks, std::vector<std::string>{"phong"});
+  EXPECT_EQ(back.limits.wall_seconds, 7);
+  EXPECT_EQ(back.limits.memory_bytes, std::size_t{1} << 30);
+  ChildOutcome outcome;
+  outcome.started = true;
+  outcome.signal = 11;
+  outcome.output = "line\n";
+  const ChildOutcome again = child_outcome_from_json(to_json(outcome));
+  EXPECT_TRUE(again.started);
+  EXPECT_EQ(again.signal, 11);
+  EXPECT_EQ(again.output, "line\n");
 }
 
 TEST(Gradebook, HasTheIdColumnATaskColumnEachAndTheTotalSortedById) {
