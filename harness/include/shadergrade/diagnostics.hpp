@@ -11,6 +11,9 @@ namespace sg {
 
 enum class Severity { note, warning, error };
 
+// "note", "warning", "error".
+const char* severity_name(Severity s);
+
 // One message about one place. `file` is the path as the user should see it.
 struct Diagnostic {
   Severity severity = Severity::error;

@@ -2,7 +2,6 @@
 
 namespace sg {
 
-namespace {
 const char* severity_name(Severity s) {
   switch (s) {
     case Severity::note:
@@ -14,7 +13,6 @@ const char* severity_name(Severity s) {
   }
   return "error";
 }
-}  // namespace
 
 std::string Diagnostic::to_string() const {
   std::string out;

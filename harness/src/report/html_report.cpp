@@ -88,17 +88,6 @@ const char* verdict_class(Verdict v) {
   }
 }
 
-const char* severity_name(Severity s) {
-  switch (s) {
-    case Severity::error:
-      return "error";
-    case Severity::warning:
-      return "warning";
-    default:
-      return "note";
-  }
-}
-
 // The magma colours as a CSS gradient: the legend is the map itself.
 std::string legend_gradient() {
   const auto& map = magma_colormap();
