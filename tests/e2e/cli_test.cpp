@@ -116,7 +116,8 @@ TEST(CheckCommand, MissingFileAndCompileErrorAreReportedAndTheRestIsGraded) {
   EXPECT_NE(r.output.find("20 / 40 points"), std::string::npos) << r.output;
 }
 
-TEST(CheckCommand, AnEndlessLoopEndsTheRunWithAMessageInsteadOfHanging) {
+// The stuck process cannot go on; a fresh one grades the other tasks.
+TEST(CheckCommand, AnEndlessLoopIsATimeoutAndTheOtherTasksAreStillGraded) {
   TempDir student, out;
   copy_reference_solutions(student.path());
   std::string frag = read_text(student.path() / "phong.frag");
@@ -127,13 +128,21 @@ TEST(CheckCommand, AnEndlessLoopEndsTheRunWithAMessageInsteadOfHanging) {
                "    fragColor = vec4(color + k, 1.0);");
   std::ofstream(student.path() / "phong.frag") << frag;
   CommandResult r =
-      run_shadergrade("check --task phong --time-limit 3 --color never --student '" +
-                      student.path().string() + "' --out '" + out.path().string() + "'");
+      run_shadergrade("check --time-limit 3 --color never --student '" + student.path().string() +
+                      "' --out '" + out.path().string() + "'");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("error: gave up after 3 s rendering scene 'sphere-lowpoly' of task "
                           "'phong': does a loop in the shader never end?"),
             std::string::npos)
       << r.output;
+  EXPECT_NE(r.output.find("phong      TIMEOUT 0 / 10 points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopped after 3 s, the time limit of one compile or render"),
+            std::string::npos)
+      << r.output;
+  for (const char* other : {"gouraud    PASS", "normalmap  PASS", "gamma      PASS"}) {
+    EXPECT_NE(r.output.find(other), std::string::npos) << other << "\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("30 / 40 points"), std::string::npos) << r.output;
 }
 
 TEST(CheckCommand, ABrokenReferenceSolutionIsASetupError) {

@@ -18,11 +18,34 @@ namespace sg {
 
 // --- child processes ---------------------------------------------------------
 
+// What a child may use. The resource limits are setrlimit's; 0 means none.
 struct ChildLimits {
   double wall_seconds = 60;            // killed (with its process group) after this
-  std::size_t memory_bytes = 0;        // address-space limit; 0 for none
+  std::size_t memory_bytes = 0;        // address-space limit (RLIMIT_AS)
   std::size_t output_bytes = 1 << 16;  // stdout and stderr kept, the rest dropped
+  // A backstop behind the wall clock: a child that escapes its parent's
+  // watch (the parent killed) still ends, with SIGXCPU.
+  double cpu_seconds = 0;      // RLIMIT_CPU, summed over the child's threads
+  std::size_t file_bytes = 0;  // RLIMIT_FSIZE: no file it writes grows past this
+  std::size_t open_files = 0;  // RLIMIT_NOFILE
+  std::size_t processes = 0;   // RLIMIT_NPROC: counts the user's threads, all of them
+  // Run in a fresh temporary folder (the working directory and TMPDIR,
+  // removed afterwards) and in a network namespace of its own, which has no
+  // interface but a downed loopback, where the system allows one (see
+  // isolation_support()). Paths handed to an isolated child must be absolute.
+  bool isolate = false;
 };
+
+// What isolation this system grants a child, found by trying it once.
+struct IsolationSupport {
+  bool network_namespace = false;
+  std::string how;  // "new network namespace", "user and network namespace", or why not
+};
+IsolationSupport isolation_support();
+
+// The limits a batch gives each grading child: the wall clock and memory
+// given, the others generous for a check and fatal for a runaway.
+ChildLimits grading_limits(double wall_seconds, std::size_t memory_bytes);
 
 struct ChildOutcome {
   bool started = false;  // false when fork or exec failed (see output)
@@ -217,7 +240,13 @@ struct BatchResult {
   Diagnostics diagnostics;           // stray entries, unreadable submissions, write errors
   int graded = 0;                    // graded in this run
   int from_journal = 0;              // taken from an earlier, interrupted run
+  IsolationSupport isolation;        // what the children got
 };
+
+// Children that run in a folder of their own show paths relative to the
+// folder this variable names (the batch's working directory); see
+// display_path in pipeline.hpp.
+inline constexpr const char* kDisplayBaseVariable = "SHADERGRADE_DISPLAY_BASE";
 
 // Grades every submission (of this shard) and writes out/gradebook.csv,
 // out/tasks.csv and out/students/<id>/. `progress` is called after each

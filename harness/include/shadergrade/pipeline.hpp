@@ -3,6 +3,7 @@
 // backend, compare with the reference render, and grade.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -129,9 +130,18 @@ class Grader {
   const SheetSpec& sheet() const { return sheet_; }
   const PhaseTimes& times() const { return times_; }
 
-  // Grades every task (or those in `task_ids`) of the student's folder.
+  // A task whose verdict is already known: a hang or a crash of an earlier
+  // process on it (see relaunch.hpp), so it is not run again.
+  struct Settled {
+    Verdict verdict = Verdict::timeout;
+    std::string message;
+  };
+
+  // Grades every task (or those in `task_ids`) of the student's folder; a
+  // task in `settled` gets its verdict and message without being run.
   CheckResult check(const std::filesystem::path& student_dir,
-                    const std::vector<std::string>& task_ids = {});
+                    const std::vector<std::string>& task_ids = {},
+                    const std::map<std::string, Settled>& settled = {});
 
   // Grades one task.
   TaskResult run_task(const TaskSpec& task, const std::filesystem::path& student_dir);
@@ -191,6 +201,10 @@ class Grader {
   };
   Activity activity() const;
 
+  // The index in sheet().tasks of the task being graded, or -1: lock-free,
+  // for a signal handler that must know which task crashed the process.
+  int task_index() const noexcept { return task_index_.load(std::memory_order_relaxed); }
+
  private:
   struct PreparedScene;
   struct Program;
@@ -237,6 +251,7 @@ class Grader {
   Diagnostics mistakes_diagnostics_;
   mutable std::mutex activity_mutex_;
   Activity activity_;
+  std::atomic<int> task_index_{-1};
 };
 
 // The grading rule: a task's points are its points times the share of its
@@ -254,7 +269,8 @@ std::vector<Uniform> contract_uniforms(const SceneSpec& scene);
 // Reads a shader file; a missing or unreadable file is an error naming it.
 Result<ShaderSource> read_shader(const std::filesystem::path& path, ShaderStage stage);
 
-// How a path is shown to the user: relative to the working directory when it
+// How a path is shown to the user: relative to the working directory (or to
+// $SHADERGRADE_DISPLAY_BASE, which a batch sets for its children) when it
 // lies below it, else as given.
 std::string display_path(const std::filesystem::path& path);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -63,7 +64,8 @@ class Grading {
             "--color",
             "never",
             "--conceal-hidden",
-            "--html",  // the student's folder gets its report.html
+            "--no-relaunch",  // a batch retries each task in a child of its own
+            "--html",         // the student's folder gets its report.html
             "--threads",
             "1",
             "--time-limit",
@@ -116,12 +118,9 @@ class Grading {
   }
 
   ChildLimits limits(int tasks) const {
-    ChildLimits l;
     // The child's own watchdog stops a stuck task first, with a message;
-    // this is the backstop for a child that cannot even run its watchdog.
-    l.wall_seconds = options_.task_time_limit * tasks + 15;
-    l.memory_bytes = options_.memory_limit;
-    return l;
+    // the wall clock is the backstop for a child that cannot even run it.
+    return grading_limits(options_.task_time_limit * tasks + 15, options_.memory_limit);
   }
 
   // One child for every task: the fast path. When it ends abnormally, the
@@ -186,6 +185,15 @@ class Grading {
       if (o.killed_for_time || o.exit_code == 3) {
         t.verdict = "timeout";
         t.message = timeout_message(o);
+      } else if (o.signal == SIGXCPU) {
+        t.verdict = "timeout";
+        t.message =
+            "used up the CPU time allowed for this task: does a loop in the shader never "
+            "end?";
+      } else if (o.signal == SIGXFSZ) {
+        t.verdict = "error";
+        t.message =
+            "the grader wrote a file over the size limit on this task: " + tail(o.output, 3);
       } else if (ran_out_of_memory(o)) {
         t.verdict = "error";
         t.message = "ran out of memory (limit " + std::to_string(options_.memory_limit >> 20) +
@@ -243,9 +251,32 @@ void write_outputs(const BatchOptions& options, BatchResult& result) {
 
 }  // namespace
 
-BatchResult grade_batch(const BatchOptions& options,
+namespace {
+
+// The children run in folders of their own, so every path they are handed
+// must be absolute; messages still name files relative to where the tutor
+// started the batch (see display_path).
+BatchOptions with_absolute_paths(BatchOptions options) {
+  std::error_code ec;
+  for (fs::path* p : {&options.submissions, &options.sheet, &options.out, &options.reference_dir}) {
+    if (!p->empty()) *p = fs::absolute(*p, ec).lexically_normal();
+  }
+  if (!options.program.empty()) {
+    options.program = fs::absolute(options.program, ec).lexically_normal().string();
+  }
+  if (std::getenv(kDisplayBaseVariable) == nullptr) {
+    setenv(kDisplayBaseVariable, fs::current_path(ec).c_str(), 0);
+  }
+  return options;
+}
+
+}  // namespace
+
+BatchResult grade_batch(const BatchOptions& given_options,
                         const std::function<void(const BatchProgress&)>& progress) {
   BatchResult result;
+  const BatchOptions options = with_absolute_paths(given_options);
+  result.isolation = isolation_support();
   auto found = discover_submissions(options.submissions);
   result.diagnostics.append(found.diagnostics());
   if (!found) return result;

@@ -1,10 +1,16 @@
 #include "shadergrade/batch.hpp"
 
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace sg {
@@ -51,6 +57,94 @@ TEST(RunChild, AppliesTheMemoryLimit) {
 TEST(RunChild, AMissingProgramIsExitCode127) {
   const ChildOutcome o = run_child({"/nonexistent/program"}, {});
   EXPECT_EQ(o.exit_code, 127);
+}
+
+TEST(Isolation, AChildWorksInAFreshFolderThatIsRemovedAfterwards) {
+  ChildLimits limits;
+  limits.isolate = true;
+  const ChildOutcome o =
+      run_child({"/bin/sh", "-c", "pwd; echo \"tmp=$TMPDIR\"; echo left > stray.txt"}, limits);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string folder = o.output.substr(0, o.output.find('\n'));
+  EXPECT_NE(folder.find("shadergrade-child-"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("tmp=" + folder), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(folder)) << "the child's folder is left behind";
+
+  const ChildOutcome forked = run_forked(
+      [] {
+        std::printf("%s\n", fs::current_path().c_str());
+        return 0;
+      },
+      limits);
+  EXPECT_NE(forked.output.find("shadergrade-child-"), std::string::npos) << forked.output;
+}
+
+// A TCP server of the test's own on the loopback: an isolated child must
+// not reach it, a plain one must (or the first assertion proves nothing).
+TEST(Isolation, AnIsolatedChildHasNoNetworkWhereTheSystemAllowsIt) {
+  const IsolationSupport support = isolation_support();
+  if (!support.network_namespace) {
+    GTEST_SKIP() << support.how;
+  }
+  const int server = socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(server, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(server, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(listen(server, 4), 0);
+  socklen_t length = sizeof address;
+  getsockname(server, reinterpret_cast<sockaddr*>(&address), &length);
+  auto try_connect = [address] {
+    const int s = socket(AF_INET, SOCK_STREAM, 0);
+    const int rc = connect(s, reinterpret_cast<const sockaddr*>(&address), sizeof address);
+    std::printf("%s\n", rc == 0 ? "connected" : std::strerror(errno));
+    return rc == 0 ? 0 : 1;
+  };
+  ChildLimits plain;
+  EXPECT_EQ(run_forked(try_connect, plain).exit_code, 0);
+  ChildLimits isolated;
+  isolated.isolate = true;
+  const ChildOutcome o = run_forked(try_connect, isolated);
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  close(server);
+}
+
+TEST(Isolation, ResourceLimitsEndARunaway) {
+  ChildLimits limits;
+  limits.file_bytes = 1 << 20;
+  const ChildOutcome big = run_child(
+      {"/bin/sh", "-c", "trap '' XFSZ; head -c 3000000 /dev/zero > big; echo rc=$?"}, limits);
+  EXPECT_EQ(big.output.find("rc=0"), std::string::npos) << big.output;
+
+  limits = {};
+  limits.cpu_seconds = 1;
+  const ChildOutcome spin = run_child({"/bin/sh", "-c", "while :; do :; done"}, limits);
+  EXPECT_EQ(spin.signal, SIGXCPU) << spin.output;
+  EXPECT_FALSE(spin.killed_for_time);
+
+  limits = {};
+  limits.open_files = 16;
+  const ChildOutcome files = run_forked(
+      [] {
+        int opened = 0;
+        while (opened < 64 && open("/dev/null", O_RDONLY) >= 0) ++opened;
+        std::printf("opened %d\n", opened);
+        return opened < 16 ? 0 : 1;
+      },
+      limits);
+  EXPECT_EQ(files.exit_code, 0) << files.output;
+}
+
+TEST(Isolation, GradingLimitsSetEveryLimit) {
+  const ChildLimits l = grading_limits(30, 1u << 30);
+  EXPECT_EQ(l.wall_seconds, 30);
+  EXPECT_EQ(l.memory_bytes, 1u << 30);
+  EXPECT_GE(l.cpu_seconds, 60);
+  EXPECT_GT(l.file_bytes, 0u);
+  EXPECT_GT(l.open_files, 0u);
+  EXPECT_GT(l.processes, 512u);
+  EXPECT_TRUE(l.isolate);
 }
 
 StudentGrade sample(const std::string& id, double phong) {

@@ -28,7 +28,12 @@ nlohmann::json to_json(const CheckRequest& request) {
           {"tasks", request.tasks},
           {"wall_seconds", request.limits.wall_seconds},
           {"memory_bytes", request.limits.memory_bytes},
-          {"output_bytes", request.limits.output_bytes}};
+          {"output_bytes", request.limits.output_bytes},
+          {"cpu_seconds", request.limits.cpu_seconds},
+          {"file_bytes", request.limits.file_bytes},
+          {"open_files", request.limits.open_files},
+          {"processes", request.limits.processes},
+          {"isolate", request.limits.isolate}};
 }
 
 CheckRequest check_request_from_json(const nlohmann::json& message) {
@@ -45,6 +50,11 @@ CheckRequest check_request_from_json(const nlohmann::json& message) {
   request.limits.wall_seconds = message.value("wall_seconds", request.limits.wall_seconds);
   request.limits.memory_bytes = message.value("memory_bytes", request.limits.memory_bytes);
   request.limits.output_bytes = message.value("output_bytes", request.limits.output_bytes);
+  request.limits.cpu_seconds = message.value("cpu_seconds", request.limits.cpu_seconds);
+  request.limits.file_bytes = message.value("file_bytes", request.limits.file_bytes);
+  request.limits.open_files = message.value("open_files", request.limits.open_files);
+  request.limits.processes = message.value("processes", request.limits.processes);
+  request.limits.isolate = message.value("isolate", request.limits.isolate);
   return request;
 }
 

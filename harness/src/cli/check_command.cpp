@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "relaunch.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 
@@ -62,9 +63,22 @@ void report_to_github(const CheckResult& result, const SheetSpec& sheet) {
 
 int check_student(Grader& grader, const CheckRun& run) {
   const auto started = std::chrono::steady_clock::now();
+  std::vector<std::string> malformed;
+  const auto settled = parse_settled(run.settled, malformed);
+  for (const auto& m : malformed)
+    std::cerr << "error: --settled " << m << ": not TASK=VERDICT:DETAIL\n";
+  if (!malformed.empty()) return kExitSetup;
+  Watchdog::GiveUp give_up;
+  if (run.relaunch) {
+    arm_relaunch(grader);
+    give_up = [](const std::string& task, const std::string& why) {
+      std::fprintf(stderr, "Grading the other tasks in a fresh process.\n");
+      relaunch_after_timeout(task, why);
+    };
+  }
   CheckResult result = [&] {
-    Watchdog watchdog(grader, run.time_limit, run.task_time_limit);
-    return grader.check(run.student, run.tasks);
+    Watchdog watchdog(grader, run.time_limit, run.task_time_limit, give_up);
+    return grader.check(run.student, run.tasks, settled);
   }();
   if (result.tasks.empty() && result.diagnostics.has_errors()) {
     print_diagnostics(result.diagnostics);
@@ -126,6 +140,9 @@ int check_student(Grader& grader, const CheckRun& run) {
     if (!write_output(run.grades, grades.dump(2) + "\n")) return kExitSetup;
   }
   if (result.setup_failed()) return kExitSetup;
+  for (const auto& task : result.tasks) {
+    if (task.verdict == Verdict::timeout) return kExitTimeout;
+  }
   return result.all_passed() ? kExitPass : kExitFail;
 }
 
@@ -143,6 +160,7 @@ int run_check(CheckOptions opt) {
   opt.run.time_limit = opt.common.time_limit;
   Grader grader(sheet.value(), check_grader_options(opt, *sheet));
   if (opt.serve) return serve_checks(grader, opt.run);
+  opt.run.relaunch = !opt.no_relaunch;
   return check_student(grader, opt.run);
 }
 
@@ -201,6 +219,13 @@ Command add_check_command(CLI::App& app) {
                 "for `shadergrade grade`: prepare once, then check the students named on "
                 "standard input, each in a child process of its own")
       ->group("");  // internal: not in --help
+  cmd->add_option("--settled", opt->run.settled,
+                  "TASK=VERDICT:DETAIL: a task an earlier process hung or crashed on")
+      ->group("");
+  cmd->add_flag("--no-relaunch", opt->no_relaunch,
+                "end the run when a task hangs or crashes instead of grading the other tasks "
+                "in a fresh process")
+      ->group("");
 
   return {cmd, [opt, cmd] {
             opt->run.html = cmd->count("--html") > 0;

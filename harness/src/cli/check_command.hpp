@@ -32,6 +32,10 @@ struct CheckRun {
   bool conceal_hidden = false;
   double time_limit = 60;  // one compile or render
   double task_time_limit = 0;
+  // Start again without a task that hangs or crashes the process (see
+  // relaunch.hpp); off in a batch, which retries each task itself.
+  bool relaunch = false;
+  std::vector<std::string> settled;  // --settled values of an earlier process
 };
 
 struct CheckOptions {
@@ -41,6 +45,7 @@ struct CheckOptions {
   bool baked = false;
   bool no_cache = false;
   bool serve = false;
+  bool no_relaunch = false;
 };
 
 GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& sheet);

@@ -54,10 +54,15 @@ GraderOptions grader_options(const CommonOptions& common);
 class Watchdog {
  public:
   // `task_limit` (0: none) bounds a whole task, all its compiles and renders.
-  Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds = 0)
+  // `give_up` (may be empty) is called with the task and a sentence when
+  // the limit is hit; when it returns, the process ends with kExitTimeout.
+  using GiveUp = std::function<void(const std::string& task, const std::string& why)>;
+  Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds = 0,
+           GiveUp give_up = {})
       : grader_(grader),
         limit_(limit_seconds),
         task_limit_(task_limit_seconds),
+        give_up_(std::move(give_up)),
         thread_([this] { watch(); }) {}
   ~Watchdog() {
     {
@@ -78,20 +83,31 @@ class Watchdog {
       const auto clock = std::chrono::steady_clock::now();
       const double step = std::chrono::duration<double>(clock - now.since).count();
       const double task = std::chrono::duration<double>(clock - now.task_since).count();
+      std::string why;  // the same words for the same shader on any machine
       if (!now.what.empty() && step > limit_) {
         std::fprintf(stderr,
-                     "error: gave up after %.0f s %s: does a loop in the shader never end?\n"
-                     "The tasks after it were not graded; check them alone with --task ID. "
-                     "--time-limit sets the limit.\n",
+                     "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
                      limit_, now.what.c_str());
+        why = "stopped after " + seconds(limit_) +
+              " s, the time limit of one compile or render (--time-limit): does a loop in the "
+              "shader never end?";
       } else if (task_limit_ > 0 && !now.task.empty() && task > task_limit_) {
         std::fprintf(stderr,
                      "error: gave up on task '%s' after %.0f s, its time limit, %s: does a loop "
                      "in the shader run too long?\n",
                      now.task.c_str(), task_limit_, now.what.c_str());
+        why = "stopped after " + seconds(task_limit_) +
+              " s, the time limit of the whole task: does a loop in the shader run too long?";
       } else {
         continue;
       }
+      if (give_up_ && !now.task.empty()) {
+        std::fflush(stderr);
+        give_up_(now.task, why);
+      }
+      std::fprintf(stderr,
+                   "The tasks after it were not graded; check them alone with --task ID. "
+                   "--time-limit sets the limit.\n");
       // For a batch, which task ran out of time, in a line of its own.
       if (!now.task.empty()) std::fprintf(stderr, "timeout-task: %s\n", now.task.c_str());
       std::fflush(stderr);
@@ -99,9 +115,12 @@ class Watchdog {
     }
   }
 
+  static std::string seconds(double s) { return std::to_string(static_cast<long>(s + 0.5)); }
+
   const Grader& grader_;
   const double limit_;
   const double task_limit_;
+  const GiveUp give_up_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool done_ = false;

@@ -133,6 +133,10 @@ int run_grade(const GradeOptions& opt) {
     std::cout << "compared with " << display_path(opt.diff) << ": " << diff;
     (void)write_output(fs::path(opt.out) / "diff.txt", diff);
   }
+  std::cout << "isolation: each check in a temporary folder with resource limits, "
+            << (result.isolation.network_namespace ? "in a " + result.isolation.how
+                                                   : result.isolation.how)
+            << "\n";
   std::cout << "graded " << result.graded << " submissions";
   if (result.from_journal > 0) std::cout << ", " << result.from_journal << " from the journal";
   std::cout << "; gradebook " << display_path(fs::path(opt.out) / "gradebook.csv") << "\n";

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -202,7 +203,10 @@ bool CheckResult::all_passed() const {
 
 std::string display_path(const fs::path& path) {
   std::error_code ec;
-  const fs::path cwd = fs::current_path(ec);
+  // A batch's children work in temporary folders; their messages should
+  // name files as the tutor, in the batch's folder, sees them.
+  const char* base = std::getenv("SHADERGRADE_DISPLAY_BASE");
+  const fs::path cwd = base && *base ? fs::path(base) : fs::current_path(ec);
   const fs::path absolute = fs::absolute(path, ec).lexically_normal();
   if (!ec) {
     const fs::path relative = absolute.lexically_relative(cwd);
@@ -304,6 +308,11 @@ void Grader::set_activity(std::string what) {
 }
 
 void Grader::set_task(const std::string& task_id) {
+  int index = -1;
+  for (std::size_t i = 0; i < sheet_.tasks.size(); ++i) {
+    if (sheet_.tasks[i].id == task_id) index = static_cast<int>(i);
+  }
+  task_index_.store(index, std::memory_order_relaxed);
   std::lock_guard<std::mutex> lock(activity_mutex_);
   activity_.task = task_id;
   activity_.task_since = std::chrono::steady_clock::now();
@@ -755,7 +764,8 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   return result;
 }
 
-CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::string>& task_ids) {
+CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::string>& task_ids,
+                          const std::map<std::string, Settled>& settled) {
   CheckResult result;
   result.sheet_id = sheet_.id;
   result.sheet_version = sheet_.version;
@@ -783,6 +793,16 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
   for (const auto& task : sheet_.tasks) {
     if (!task_ids.empty() &&
         std::find(task_ids.begin(), task_ids.end(), task.id) == task_ids.end()) {
+      continue;
+    }
+    if (auto known = settled.find(task.id); known != settled.end()) {
+      TaskResult t;
+      t.task_id = task.id;
+      t.title = task.title;
+      t.verdict = known->second.verdict;
+      t.max_points = task.points;
+      t.diagnostics.error(display_path(student_dir), 0, known->second.message);
+      result.tasks.push_back(std::move(t));
       continue;
     }
     result.tasks.push_back(run_task(task, student_dir));

@@ -131,7 +131,7 @@ class SourceLines {
     const auto& lines = it->second;
     if (line > static_cast<int>(lines.size())) return "";
     std::string out = "<pre class=source>";
-    for (int n = std::max(1, line - 2); n <= std::min<int>(lines.size(), line + 2); ++n) {
+    for (int n = std::max(1, line - 2); n <= std::min(static_cast<int>(lines.size()), line + 2); ++n) {
       std::string text = lines[static_cast<std::size_t>(n - 1)];
       if (text.size() > 300) text = text.substr(0, 300) + " ...";  // a generated monster line
       out += std::string(n == line ? "<mark>" : "<span>") + "<b>" + std::to_string(n) + "</b>" +
