@@ -2,6 +2,7 @@
 // compile each stage, link, and check the interface against the sheet's contract.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,9 @@
 namespace sg {
 
 enum class ShaderStage { vertex, fragment };
+
+// The largest shader source accepted; a bigger file is refused unread.
+inline constexpr std::size_t kMaxShaderSourceBytes = 2u << 20;
 
 struct ShaderSource {
   ShaderStage stage = ShaderStage::vertex;

@@ -266,8 +266,12 @@ Verdict task_verdict(int scenes_passed, int scenes_total, bool any_scene_error);
 // sampler units: uNormalMap on unit 0, uAlbedoMap on unit 1, uGamma).
 std::vector<Uniform> contract_uniforms(const SceneSpec& scene);
 
-// Reads a shader file; a missing or unreadable file is an error naming it.
-Result<ShaderSource> read_shader(const std::filesystem::path& path, ShaderStage stage);
+// Reads a shader file; a missing or unreadable file is an error naming it,
+// as is a file that is not a regular one (a FIFO would block the read), one
+// over kMaxShaderSourceBytes (not read at all), and, when `root` is given, a
+// symbolic link that leads outside `root`.
+Result<ShaderSource> read_shader(const std::filesystem::path& path, ShaderStage stage,
+                                 const std::filesystem::path& root = {});
 
 // How a path is shown to the user: relative to the working directory (or to
 // $SHADERGRADE_DISPLAY_BASE, which a batch sets for its children) when it

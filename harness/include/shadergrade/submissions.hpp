@@ -17,7 +17,9 @@ namespace sg {
 struct Submission {
   std::string id;                // submission_id(name): unique in its batch, safe as a file name
   std::filesystem::path source;  // the entry itself: a folder or an archive
-  enum class Kind { folder, zip, tar_gz } kind = Kind::folder;
+  // single_file: one file that is no archive we read (a lone shader, a
+  // .rar or .7z); it is in the batch so that its student gets a reason.
+  enum class Kind { folder, zip, tar_gz, single_file } kind = Kind::folder;
   std::string name;  // the entry's file name, as the tutor sees it in the folder
 };
 
@@ -26,10 +28,13 @@ struct Submission {
 //  - Hidden entries (starting with '.') are skipped without a word: they are
 //    the file manager's or the course system's, never a student's.
 //  - A folder is a folder submission (symlinks to folders too); a file ending
-//    in .zip, .tar.gz or .tgz (any case) is an archive submission; any other
-//    file is a warning ("not a submission") and is left out.
-//  - Two entries with the same id are an error naming both, since their
-//    results would overwrite each other.
+//    in .zip, .tar.gz or .tgz (any case) is an archive submission; a shader
+//    (.vert, .frag, .glsl, .vs, .fs), a .rar or .7z, or a file named like
+//    an LMS upload is a single_file submission, which unpacks to an error;
+//    any other file is a warning ("not a submission") and is left out.
+//  - Entries with the same id would overwrite each other's results: the
+//    first by name keeps the id, the others get "<id>-2", "<id>-3" ..., and
+//    a warning names them all.
 // An empty folder gives an empty list; a missing one is an error.
 Result<std::vector<Submission>> discover_submissions(const std::filesystem::path& dir);
 

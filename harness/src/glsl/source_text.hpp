@@ -14,7 +14,7 @@
 namespace sg::glsl {
 
 // Sources larger than this are refused before glslang sees them.
-inline constexpr std::size_t kMaxSourceBytes = 2u << 20;
+inline constexpr std::size_t kMaxSourceBytes = kMaxShaderSourceBytes;
 
 // The text glslang compiles, and what was wrong with the bytes of the file.
 struct PreparedSource {

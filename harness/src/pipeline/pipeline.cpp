@@ -225,14 +225,39 @@ fs::path baked_mistake_path(const SheetSpec& sheet, const std::string& task_id,
   return sheet.baked_images_dir / "mistakes" / task_id / mistake_id / (scene_id + ".png");
 }
 
-Result<ShaderSource> read_shader(const fs::path& path, ShaderStage stage) {
+Result<ShaderSource> read_shader(const fs::path& path, ShaderStage stage, const fs::path& root) {
   const std::string shown = display_path(path);
   std::error_code ec;
-  if (!fs::exists(path, ec)) {
+  if (!fs::exists(fs::symlink_status(path, ec))) {
     return single_error(shown, 0, "file not found: the task needs this shader");
   }
+  if (!root.empty()) {
+    // A submission is graded on its own files: a link out of it could read
+    // the reference solution, or anything else the grader may read.
+    const fs::path real = fs::weakly_canonical(path, ec);
+    const fs::path real_root = fs::weakly_canonical(root, ec);
+    const fs::path inside = real.lexically_relative(real_root);
+    if (ec || inside.empty() || *inside.begin() == "..") {
+      return single_error(shown, 0,
+                          "a symbolic link to " + real.generic_string() +
+                              ", outside the submission's folder: submit the shader itself");
+    }
+  }
+  if (!fs::exists(path, ec)) {
+    return single_error(shown, 0, "a symbolic link to a file that does not exist");
+  }
   if (!fs::is_regular_file(path, ec)) {
-    return single_error(shown, 0, "not a regular file");
+    return single_error(shown, 0,
+                        fs::is_directory(path, ec)
+                            ? "a folder, not a shader file"
+                            : "not a regular file (a device, a named pipe or a socket)");
+  }
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxShaderSourceBytes) {
+    return single_error(shown, 0,
+                        "the file is " + std::to_string(size >> 20) +
+                            " MiB; the harness accepts shaders of at most " +
+                            std::to_string(kMaxShaderSourceBytes >> 20) +
+                            " MiB: is this really the shader source?");
   }
   auto text = read_file(path);
   if (!text) return single_error(shown, 0, "cannot be read");
@@ -423,8 +448,8 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
 
 Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
                                 Diagnostics& diagnostics) {
-  auto vertex = read_shader(dir / task.vertex_file, ShaderStage::vertex);
-  auto fragment = read_shader(dir / task.fragment_file, ShaderStage::fragment);
+  auto vertex = read_shader(dir / task.vertex_file, ShaderStage::vertex, dir);
+  auto fragment = read_shader(dir / task.fragment_file, ShaderStage::fragment, dir);
   diagnostics.append(vertex.diagnostics());
   diagnostics.append(fragment.diagnostics());
   if (!vertex || !fragment) return diagnostics;

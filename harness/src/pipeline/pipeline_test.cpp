@@ -3,13 +3,19 @@
 #include "shadergrade/pipeline.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 
 namespace sg {
 namespace {
+
+namespace fs = std::filesystem;
 
 TEST(GradingRule, PointsAreTheShareOfPassingScenes) {
   EXPECT_DOUBLE_EQ(task_points(10, 4, 4), 10.0);
@@ -79,6 +85,61 @@ TEST(ReadShader, MissingFileNamesIt) {
 TEST(ReadShader, DirectoryIsNotAShader) {
   auto r = read_shader("/tmp", ShaderStage::fragment);
   ASSERT_FALSE(r.ok());
+}
+
+// A folder of its own under the system's temporary folder, removed after.
+struct Scratch {
+  fs::path path =
+      fs::temp_directory_path() / ("sg-read-shader-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  Scratch() { fs::create_directories(path / "submission"); }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string message_of(const Result<ShaderSource>& r) {
+  return r.ok() ? "" : r.diagnostics().items().at(0).message;
+}
+
+TEST(ReadShader, ALinkOutOfTheSubmissionIsRefusedAndOneInsideIsRead) {
+  Scratch s;
+  const fs::path sub = s.path / "submission";
+  std::ofstream(s.path / "solution.frag") << "the reference";
+  std::ofstream(sub / "mine.frag") << "my own";
+  fs::create_symlink(s.path / "solution.frag", sub / "phong.frag");
+  fs::create_symlink("mine.frag", sub / "gamma.frag");
+  fs::create_symlink("/etc/passwd", sub / "etc.frag");
+
+  auto outside = read_shader(sub / "phong.frag", ShaderStage::fragment, sub);
+  EXPECT_FALSE(outside.ok());
+  EXPECT_NE(message_of(outside).find("outside the submission's folder"), std::string::npos);
+  EXPECT_FALSE(read_shader(sub / "etc.frag", ShaderStage::fragment, sub).ok());
+  auto inside = read_shader(sub / "gamma.frag", ShaderStage::fragment, sub);
+  ASSERT_TRUE(inside.ok());
+  EXPECT_EQ(inside->text, "my own");
+  // Without a root (a trusted folder) links are followed.
+  EXPECT_TRUE(read_shader(sub / "phong.frag", ShaderStage::fragment).ok());
+}
+
+TEST(ReadShader, ANamedPipeIsNotReadAndAHugeFileIsRefusedUnread) {
+  Scratch s;
+  const fs::path pipe = s.path / "submission/phong.frag";
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+  auto r = read_shader(pipe, ShaderStage::fragment, s.path / "submission");
+  EXPECT_NE(message_of(r).find("not a regular file"), std::string::npos) << message_of(r);
+
+  const fs::path huge = s.path / "submission/huge.frag";
+  { std::ofstream(huge) << "x"; }
+  fs::resize_file(huge, std::uintmax_t{10} << 30);  // 10 GiB, sparse: reading it would hurt
+  auto big = read_shader(huge, ShaderStage::fragment, s.path / "submission");
+  EXPECT_NE(message_of(big).find("the file is 10240 MiB"), std::string::npos) << message_of(big);
+
+  fs::create_symlink("nowhere.frag", s.path / "submission/dangling.frag");
+  auto dangling = read_shader(s.path / "submission/dangling.frag", ShaderStage::fragment,
+                              s.path / "submission");
+  EXPECT_NE(message_of(dangling).find("does not exist"), std::string::npos) << message_of(dangling);
 }
 
 }  // namespace

@@ -285,6 +285,19 @@ Result<fs::path> unpack_submission(const Submission& s, const fs::path& work_dir
     }
     return s.source;
   }
+  if (s.kind == Submission::Kind::single_file) {
+    std::string ext = s.source.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".rar" || ext == ".7z") {
+      return single_error(s.source.string(), 0,
+                          "a " + ext +
+                              " archive, which the harness does not unpack: resubmit it as a "
+                              ".zip or .tar.gz");
+    }
+    return single_error(s.source.string(), 0,
+                        "a single file, not a folder or a .zip or .tar.gz of the sheet's "
+                        "shaders: nothing to grade");
+  }
   // The id names a folder below work_dir that is removed first: an id that
   // could reach outside it must never get that far.
   if (s.id.empty() || s.id == "." || s.id == ".." || s.id.find('/') != std::string::npos) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <set>
 #include <string_view>
 
 #include "shadergrade/files.hpp"
@@ -70,6 +71,17 @@ std::optional<std::string> third_field(std::string_view name) {
   return std::string(field);
 }
 
+// A stray file in the folder is the tutor's (notes, an export); a shader
+// or an LMS upload of one file is a student's.
+bool looks_like_single_file_submission(std::string_view name) {
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (std::string_view ext : {".vert", ".frag", ".glsl", ".vs", ".fs", ".rar", ".7z"}) {
+    if (lower.size() > ext.size() && lower.ends_with(ext)) return true;
+  }
+  return moodle_participant(name).has_value();
+}
+
 std::string safe_id(std::string_view raw) {
   std::string id;
   id.reserve(raw.size());
@@ -129,6 +141,11 @@ Result<std::vector<Submission>> discover_submissions(const fs::path& dir) {
                suffix && fs::is_regular_file(entry_status)) {
       s.kind = suffix->kind;
       found.push_back(std::move(s));
+    } else if (looks_like_single_file_submission(name)) {
+      // A student who uploaded one shader rather than the folder: graded
+      // (as unusable), so that they are in the gradebook with the reason.
+      s.kind = Submission::Kind::single_file;
+      found.push_back(std::move(s));
     } else {
       diagnostics.warning(path.string(), 0,
                           "not a submission: expected a folder, .zip, .tar.gz or .tgz");
@@ -140,24 +157,39 @@ Result<std::vector<Submission>> discover_submissions(const fs::path& dir) {
   }
 
   // Ties (only possible when ids collide) are broken by name so that the
-  // error below reads the same on every machine.
+  // same entry keeps the id on every machine.
   std::sort(found.begin(), found.end(), [](const Submission& a, const Submission& b) {
     return a.id != b.id ? a.id < b.id : a.name < b.name;
   });
+  // Entries that share an id would overwrite each other's results; each is
+  // graded under an id of its own and the tutor told which is which.
+  std::set<std::string> taken;
+  for (const Submission& s : found) taken.insert(s.id);
   for (std::size_t i = 0; i < found.size();) {
     std::size_t j = i + 1;
     while (j < found.size() && found[j].id == found[i].id) ++j;
     if (j - i > 1) {
-      std::vector<std::string> names;
+      std::vector<std::string> names, renamed;
       for (std::size_t k = i; k < j; ++k) names.push_back('"' + found[k].name + '"');
-      diagnostics.error(found[i].source.string(), 0,
-                        join_names(names) + (names.size() == 2 ? " both" : " all") +
-                            " have the submission id \"" + found[i].id +
-                            "\"; their results would overwrite each other: rename or remove "
-                            "all but one");
+      for (std::size_t k = i + 1, n = 2; k < j; ++k) {
+        std::string id;
+        do {
+          id = found[i].id + "-" + std::to_string(n++);
+        } while (taken.count(id) > 0);
+        taken.insert(id);
+        renamed.push_back('"' + found[k].name + "\" as \"" + id + '"');
+        found[k].id = id;
+      }
+      diagnostics.warning(found[i].source.string(), 0,
+                          join_names(names) + (names.size() == 2 ? " both" : " all") +
+                              " have the submission id \"" + found[i].id + "\"; each is graded, " +
+                              join_names(renamed) +
+                              ": decide which one counts and remove the others");
     }
     i = j;
   }
+  std::sort(found.begin(), found.end(),
+            [](const Submission& a, const Submission& b) { return a.id < b.id; });
   if (diagnostics.has_errors()) return diagnostics;
   return {std::move(found), std::move(diagnostics)};
 }

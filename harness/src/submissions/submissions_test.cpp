@@ -283,9 +283,16 @@ TEST(SubmissionDiscovery, SkipsHiddenEntriesSilentlyAndWarnsAboutStrayFiles) {
   write(t.path() / "carol.rar", "x");
   Result<std::vector<Submission>> r = discover_submissions(t.path());
   ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
-  ASSERT_EQ(r->size(), 1u);
+  // carol.rar is a student's, in a format not read: a submission that unpacks to an error.
+  ASSERT_EQ(r->size(), 2u);
   EXPECT_EQ((*r)[0].id, "alice");
-  ASSERT_EQ(r.diagnostics().size(), 2u) << r.diagnostics().to_string();
+  EXPECT_EQ((*r)[1].kind, Submission::Kind::single_file);
+  auto carol = unpack_submission((*r)[1], t.path() / "work");
+  EXPECT_NE(carol.diagnostics().to_string().find("a .rar archive, which the harness does not "
+                                                 "unpack: resubmit it as a .zip or .tar.gz"),
+            std::string::npos)
+      << carol.diagnostics().to_string();
+  ASSERT_EQ(r.diagnostics().size(), 1u) << r.diagnostics().to_string();
   std::vector<std::string> warned;
   for (const Diagnostic& d : r.diagnostics()) {
     EXPECT_EQ(d.severity, Severity::warning);
@@ -293,7 +300,7 @@ TEST(SubmissionDiscovery, SkipsHiddenEntriesSilentlyAndWarnsAboutStrayFiles) {
     warned.push_back(fs::path(d.file).filename().string());
   }
   std::sort(warned.begin(), warned.end());
-  EXPECT_EQ(warned, (std::vector<std::string>{"carol.rar", "notes.txt"}));
+  EXPECT_EQ(warned, (std::vector<std::string>{"notes.txt"}));
 }
 
 TEST(SubmissionDiscovery, AFolderNamedLikeAnArchiveIsAFolder) {
@@ -319,25 +326,28 @@ TEST(SubmissionDiscovery, FollowsASymlinkToAFolderButWarnsAboutABrokenOne) {
   EXPECT_EQ(r.diagnostics().size(), 1u);
 }
 
-TEST(SubmissionDiscovery, TwoEntriesWithOneIdAreAnErrorNamingBoth) {
+std::vector<std::string> ids_and_names(const std::vector<Submission>& found) {
+  std::vector<std::string> out;
+  for (const Submission& s : found) out.push_back(s.id + "=" + s.name);
+  return out;
+}
+
+TEST(SubmissionDiscovery, TwoEntriesWithOneIdAreBothGradedUnderIdsOfTheirOwn) {
   TempDir t;
   fs::create_directories(t.path() / "alice");
   write_archive(t.path() / "alice.zip", Submission::Kind::zip, {file("a", "x")});
+  fs::create_directories(t.path() / "alice-2");  // the first free suffix is taken
   fs::create_directories(t.path() / "bob");
   write(t.path() / "notes.txt", "x");
   Result<std::vector<Submission>> r = discover_submissions(t.path());
-  ASSERT_FALSE(r.ok());
-  ASSERT_TRUE(r.diagnostics().has_errors());
-  std::string errors;
-  int count = 0;
-  for (const Diagnostic& d : r.diagnostics()) {
-    if (d.severity != Severity::error) continue;
-    ++count;
-    errors += d.message;
-  }
-  EXPECT_EQ(count, 1);
-  EXPECT_NE(errors.find("\"alice\" and \"alice.zip\""), std::string::npos) << errors;
-  EXPECT_NE(errors.find("id \"alice\""), std::string::npos) << errors;
+  ASSERT_TRUE(r.ok()) << r.diagnostics().to_string();
+  EXPECT_EQ(ids_and_names(*r), (std::vector<std::string>{"alice=alice", "alice-2=alice-2",
+                                                         "alice-3=alice.zip", "bob=bob"}));
+  const std::string text = r.diagnostics().to_string();
+  EXPECT_NE(text.find("\"alice\" and \"alice.zip\" both have the submission id \"alice\"; "
+                      "each is graded, \"alice.zip\" as \"alice-3\""),
+            std::string::npos)
+      << text;
 }
 
 TEST(SubmissionDiscovery, LmsNamesThatMeetInOneIdCollideToo) {
@@ -346,12 +356,30 @@ TEST(SubmissionDiscovery, LmsNamesThatMeetInOneIdCollideToo) {
   write(t.path() / "Jane Doe_12345_assignsubmission_file_sheet1.zip", "x");
   write(t.path() / "12345.tgz", "x");
   Result<std::vector<Submission>> r = discover_submissions(t.path());
-  ASSERT_FALSE(r.ok());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->size(), 3u);
   const std::string text = r.diagnostics().to_string();
   EXPECT_NE(text.find("\"12345.tgz\", \"Jane Doe_12345_assignsubmission_file_\" and "
                       "\"Jane Doe_12345_assignsubmission_file_sheet1.zip\""),
             std::string::npos)
       << text;
+}
+
+TEST(SubmissionDiscovery, ALoneShaderOrAnUnreadableArchiveIsASubmissionThatCannotBeGraded) {
+  TempDir t;
+  write(t.path() / "mallory.frag", "void main() {}");
+  write(t.path() / "Jane Doe_12345_assignsubmission_file_sheet1.rar", "Rar!");
+  write(t.path() / "grades.csv", "x");
+  Result<std::vector<Submission>> r = discover_submissions(t.path());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(ids_and_names(*r),
+            (std::vector<std::string>{"12345=Jane Doe_12345_assignsubmission_file_sheet1.rar",
+                                      "mallory.frag=mallory.frag"}));
+  auto unpacked = unpack_submission(r->at(1), t.path() / "work");
+  ASSERT_FALSE(unpacked.ok());
+  EXPECT_NE(unpacked.diagnostics().to_string().find("a single file, not a folder"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(t.path() / "work"));
 }
 
 TEST(SubmissionDiscovery, AnEmptyFolderIsAnEmptyBatch) {
