@@ -145,6 +145,38 @@ TEST(CheckCommand, AnEndlessLoopIsATimeoutAndTheOtherTasksAreStillGraded) {
   EXPECT_NE(r.output.find("30 / 40 points"), std::string::npos) << r.output;
 }
 
+// A real SIGSEGV during a task (sent from outside, while the first task's
+// endless loop keeps the process inside it): the crash handler starts the
+// check again with that task settled as a crash, and the rest is graded.
+TEST(CheckCommand, ACrashDuringATaskIsACrashAndTheOtherTasksAreStillGraded) {
+  TempDir student, out;
+  copy_reference_solutions(student.path());
+  std::string frag = read_text(student.path() / "gouraud.frag");
+  frag.replace(frag.find("    fragColor = vec4(vColor, 1.0);"), 34,
+               "    float k = 0.0;\n"
+               "    while (uLightPos.x > -1.0e9) { k += 1.0; if (k < -1.0) break; }\n"
+               "    fragColor = vec4(vColor + k, 1.0);");
+  frag.replace(frag.find("void main() {"), 13, "uniform vec3 uLightPos;\nvoid main() {");
+  std::ofstream(student.path() / "gouraud.frag") << frag;
+  // The output goes to a file: the crashing process must not be the one
+  // the shell's `wait` outlives with its pipe still open.
+  const fs::path log = out.path() / "log.txt";
+  CommandResult r =
+      run_command("cd '" + source_dir().string() + "' && { '" + SHADERGRADE_BINARY +
+                  "' check --time-limit 60 --color never " + "--student '" +
+                  student.path().string() + "' --out '" + out.path().string() + "' > '" +
+                  log.string() + "' 2>&1 & pid=$!; sleep 3; kill -SEGV $pid; wait $pid; }");
+  r.output = read_text(log);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("gouraud    CRASH   0 / 10 points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the grader crashed on this task (SIGSEGV, Segmentation fault)"),
+            std::string::npos)
+      << r.output;
+  for (const char* other : {"phong      PASS", "normalmap  PASS", "gamma      PASS"}) {
+    EXPECT_NE(r.output.find(other), std::string::npos) << other << "\n" << r.output;
+  }
+}
+
 TEST(CheckCommand, ABrokenReferenceSolutionIsASetupError) {
   TempDir sheet, reference, out;
   copy_sheet1(sheet.path());

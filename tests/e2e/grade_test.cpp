@@ -72,7 +72,8 @@ void make_batch(const fs::path& dir) {
       "vec4(color + k, 1.0)");
   copy_shaders({reference}, dir / "Doe_Frank_fdoe_sheet1");  // an LMS download's name
   // heidi: an expression 30000 terms deep, which glslang accepts and Mesa's
-  // compiler recurses on until its stack (8 MiB by default) overflows.
+  // compiler recurses on until its stack (8 MiB by default) overflows; the
+  // harness refuses it before Mesa sees it.
   copy_shaders({reference}, dir / "heidi");
   std::string deep = "color.r";
   for (int i = 1; i < 30000; ++i) deep += "+color.r";
@@ -139,9 +140,7 @@ TEST_F(GradeCommand, GivesEveryStudentTheirVerdicts) {
   EXPECT_NE(tasks.find("carol,gamma,error,0.00,10.00"), std::string::npos) << tasks;
   EXPECT_NE(tasks.find("dave,phong,error"), std::string::npos) << tasks;
   EXPECT_NE(tasks.find(",not-renormalised,"), std::string::npos) << tasks;
-  EXPECT_NE(tasks.find("heidi,phong,crash,0.00,10.00,,,the grader ended by signal 11"),
-            std::string::npos)
-      << tasks;
+  EXPECT_NE(tasks.find("heidi,phong,error,0.00,10.00"), std::string::npos) << tasks;
 }
 
 TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {

@@ -139,6 +139,14 @@ struct StudentGrade {
   double total() const;
 };
 
+// The grade of a task whose child did not end normally: past its time or
+// CPU limit (timeout), out of memory or over the file-size limit (error),
+// killed by any other signal (crash, naming the signal). Nothing when the
+// child exited on its own, and its grades file tells.
+std::optional<TaskGrade> abnormal_end(const ChildOutcome& outcome, const std::string& task,
+                                      double max_points, double task_time_limit,
+                                      std::size_t memory_limit);
+
 nlohmann::json to_json(const StudentGrade& grade);
 StudentGrade student_grade_from_json(const nlohmann::json& j);
 

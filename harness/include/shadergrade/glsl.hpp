@@ -15,6 +15,11 @@ enum class ShaderStage { vertex, fragment };
 // The largest shader source accepted; a bigger file is refused unread.
 inline constexpr std::size_t kMaxShaderSourceBytes = 2u << 20;
 
+// The deepest syntax tree accepted (an expression of 1000 terms in a row, or
+// blocks and calls 1000 deep). Real shaders stay below 100; a GPU driver's
+// compiler, which recurses on the tree, crashes at some 15000.
+inline constexpr int kMaxSyntaxDepth = 1000;
+
 struct ShaderSource {
   ShaderStage stage = ShaderStage::vertex;
   std::string path;  // as the student should see it, e.g. "student/sheet1/phong.frag"

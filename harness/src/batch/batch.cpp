@@ -37,6 +37,13 @@ std::string tail(const std::string& output, std::size_t lines = 6) {
   return output;
 }
 
+// Without the child's own words: which scene it had reached depends on
+// the machine's speed, and the same inputs must give the same results.
+std::string timeout_message(double task_time_limit) {
+  return "stopped at the time limit of " + std::to_string(static_cast<int>(task_time_limit)) +
+         " s per task: does a loop in the shader never end?";
+}
+
 bool ran_out_of_memory(const ChildOutcome& o) {
   return o.output.find("std::bad_alloc") != std::string::npos ||
          o.output.find("Cannot allocate memory") != std::string::npos ||
@@ -142,7 +149,7 @@ class Grading {
         t.task = o.output.substr(at + marker.size(), end - at - marker.size());
         t.verdict = "timeout";
         t.max_points = max_points(t.task);
-        t.message = timeout_message(o);
+        t.message = timeout_message(options_.task_time_limit);
         timed_out.push_back(std::move(t));
       }
       return false;
@@ -179,30 +186,15 @@ class Grading {
       grade.seconds += o.seconds;
       grade.max_rss_kb = std::max(grade.max_rss_kb, o.max_rss_kb);
       feedback += o.output;
+      if (auto abnormal = abnormal_end(o, task, max_points(task), options_.task_time_limit,
+                                       options_.memory_limit)) {
+        grade.tasks.push_back(std::move(*abnormal));
+        continue;
+      }
       TaskGrade t;
       t.task = task;
       t.max_points = max_points(task);
-      if (o.killed_for_time || o.exit_code == 3) {
-        t.verdict = "timeout";
-        t.message = timeout_message(o);
-      } else if (o.signal == SIGXCPU) {
-        t.verdict = "timeout";
-        t.message =
-            "used up the CPU time allowed for this task: does a loop in the shader never "
-            "end?";
-      } else if (o.signal == SIGXFSZ) {
-        t.verdict = "error";
-        t.message =
-            "the grader wrote a file over the size limit on this task: " + tail(o.output, 3);
-      } else if (ran_out_of_memory(o)) {
-        t.verdict = "error";
-        t.message = "ran out of memory (limit " + std::to_string(options_.memory_limit >> 20) +
-                    " MiB): " + tail(o.output, 3);
-      } else if (o.signal != 0) {
-        t.verdict = "crash";
-        t.message =
-            "the grader " + describe_signal(o.signal) + " on this task: " + tail(o.output, 3);
-      } else if (auto text = read_file(grades_file(out))) {
+      if (auto text = read_file(grades_file(out))) {
         auto j = nlohmann::json::parse(*text, nullptr, false);
         auto tasks = j.is_discarded() ? std::vector<TaskGrade>() : task_grades_from_check(j);
         if (tasks.size() == 1) {
@@ -218,14 +210,6 @@ class Grading {
       grade.tasks.push_back(std::move(t));
     }
     (void)write_file_atomically(out / "feedback.txt", {feedback});
-  }
-
-  // Without the child's own words: which scene it had reached depends on
-  // the machine's speed, and the same inputs must give the same results.
-  std::string timeout_message(const ChildOutcome&) const {
-    return "stopped at the time limit of " +
-           std::to_string(static_cast<int>(options_.task_time_limit)) +
-           " s per task: does a loop in the shader never end?";
   }
 
   double max_points(const std::string& task) const {
@@ -250,6 +234,34 @@ void write_outputs(const BatchOptions& options, BatchResult& result) {
 }
 
 }  // namespace
+
+std::optional<TaskGrade> abnormal_end(const ChildOutcome& o, const std::string& task,
+                                      double max_points, double task_time_limit,
+                                      std::size_t memory_limit) {
+  TaskGrade t;
+  t.task = task;
+  t.max_points = max_points;
+  if (o.killed_for_time || o.exit_code == 3) {
+    t.verdict = "timeout";
+    t.message = timeout_message(task_time_limit);
+  } else if (o.signal == SIGXCPU) {
+    t.verdict = "timeout";
+    t.message = "used up the CPU time allowed for this task: does a loop in the shader never end?";
+  } else if (o.signal == SIGXFSZ) {
+    t.verdict = "error";
+    t.message = "the grader wrote a file over the size limit on this task: " + tail(o.output, 3);
+  } else if (ran_out_of_memory(o)) {
+    t.verdict = "error";
+    t.message = "ran out of memory (limit " + std::to_string(memory_limit >> 20) +
+                " MiB): " + tail(o.output, 3);
+  } else if (o.signal != 0) {
+    t.verdict = "crash";
+    t.message = "the grader " + describe_signal(o.signal) + " on this task: " + tail(o.output, 3);
+  } else {
+    return std::nullopt;
+  }
+  return t;
+}
 
 namespace {
 

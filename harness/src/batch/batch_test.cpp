@@ -136,6 +136,37 @@ TEST(Isolation, ResourceLimitsEndARunaway) {
   EXPECT_EQ(files.exit_code, 0) << files.output;
 }
 
+// A grading child that dies is a crash with its signal; one that runs out
+// of CPU time a timeout; one that exits is left to its grades file.
+TEST(AbnormalEnd, ADyingChildIsACrashNamingItsSignal) {
+  const ChildOutcome segv = run_forked(
+      [] {
+        std::fprintf(stderr, "compiling...\n");
+        std::fflush(stderr);
+        std::raise(SIGSEGV);
+        return 0;
+      },
+      {});
+  ASSERT_EQ(segv.signal, SIGSEGV);
+  auto crash = abnormal_end(segv, "phong", 10, 5, 1u << 30);
+  ASSERT_TRUE(crash.has_value());
+  EXPECT_EQ(crash->verdict, "crash");
+  EXPECT_EQ(crash->max_points, 10);
+  EXPECT_NE(crash->message.find("ended by signal 11 (Segmentation fault)"), std::string::npos)
+      << crash->message;
+  EXPECT_NE(crash->message.find("compiling..."), std::string::npos) << crash->message;
+
+  ChildLimits cpu;
+  cpu.cpu_seconds = 1;
+  auto spin = abnormal_end(run_child({"/bin/sh", "-c", "while :; do :; done"}, cpu), "gamma", 10, 5,
+                           1u << 30);
+  ASSERT_TRUE(spin.has_value());
+  EXPECT_EQ(spin->verdict, "timeout");
+
+  EXPECT_FALSE(abnormal_end(run_child({"/bin/true"}, {}), "gamma", 10, 5, 0).has_value());
+  EXPECT_FALSE(abnormal_end(run_child({"/bin/false"}, {}), "gamma", 10, 5, 0).has_value());
+}
+
 TEST(Isolation, GradingLimitsSetEveryLimit) {
   const ChildLimits l = grading_limits(30, 1u << 30);
   EXPECT_EQ(l.wall_seconds, 30);

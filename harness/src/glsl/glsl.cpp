@@ -139,6 +139,18 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
   out.append(p.diagnostics);
   if (!p.prepared.compilable) return false;
   add_compile_log(out, p.source->path, p.prepared.text, facts.log);
+  if (facts.compiled && facts.max_depth > kMaxSyntaxDepth) {
+    // glslang copes; the GL driver's compiler recurses once per level and
+    // runs out of stack (Mesa 22 crashes on a sum of some 15000 terms), so
+    // such a shader would crash the grader instead of getting a verdict.
+    out.error(p.source->path, facts.deepest_line,
+              "this expression nests " + std::to_string(facts.max_depth) +
+                  " levels deep (operators, calls and blocks inside each other); GPU drivers' "
+                  "compilers recurse once per level and may run out of stack, so the harness "
+                  "accepts at most " +
+                  std::to_string(kMaxSyntaxDepth) + ": split it into several statements");
+    return false;
+  }
   if (!facts.compiled) {
     bool any_error = false;
     for (const glsl::LogEntry& e : facts.log)

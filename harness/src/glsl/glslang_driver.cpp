@@ -138,6 +138,7 @@ class FactCollector : public glslang::TIntermTraverser {
   explicit FactCollector(StageFacts& facts) : facts_(facts) {}
 
   bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
+    note_depth(*node);
     if (node->getOp() != glslang::EOpLinkerObjects) return true;
     for (TIntermNode* child : node->getSequence()) {
       if (const glslang::TIntermSymbol* symbol = child->getAsSymbolNode()) declare(*symbol);
@@ -149,7 +150,13 @@ class FactCollector : public glslang::TIntermTraverser {
     use(to_std(symbol->getName()), symbol->getLoc().line);
   }
 
+  bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
+    note_depth(*node);
+    return true;
+  }
+
   bool visitBinary(glslang::TVisit, glslang::TIntermBinary* node) override {
+    note_depth(*node);
     // A member of a block (gl_PerVertex.gl_Position, an anonymous uniform block)
     // is reached as block[index].
     if (node->getOp() == glslang::EOpIndexDirectStruct && node->getLeft() != nullptr &&
@@ -169,6 +176,13 @@ class FactCollector : public glslang::TIntermTraverser {
   }
 
  private:
+  // The deepest node so far and its line (`depth` counts its ancestors).
+  void note_depth(const TIntermNode& node) {
+    if (depth + 1 <= facts_.max_depth) return;
+    facts_.max_depth = depth + 1;
+    facts_.deepest_line = node.getLoc().line;
+  }
+
   void use(std::string name, int line) {
     auto [it, inserted] = facts_.used.emplace(std::move(name), line);
     if (!inserted && it->second == 0) it->second = line;

@@ -32,6 +32,10 @@ struct StageFacts {
   // Names of global variables and block members referenced in the code, with
   // the line of the first reference (0 when glslang gave none).
   std::map<std::string, int> used;
+  // How deep the syntax tree goes (operators, calls and blocks within each
+  // other), and the line of its deepest node.
+  int max_depth = 0;
+  int deepest_line = 0;
 };
 
 struct ProgramFacts {
