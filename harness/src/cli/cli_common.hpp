@@ -90,7 +90,8 @@ class Watchdog {
                      limit_, now.what.c_str());
         why = "stopped after " + seconds(limit_) +
               " s, the time limit of one compile or render (--time-limit): does a loop in the "
-              "shader never end?";
+              "shader never end, or is something in it huge (a large array, a loop the "
+              "compiler unrolls)?";
       } else if (task_limit_ > 0 && !now.task.empty() && task > task_limit_) {
         std::fprintf(stderr,
                      "error: gave up on task '%s' after %.0f s, its time limit, %s: does a loop "

@@ -139,6 +139,14 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
   out.append(p.diagnostics);
   if (!p.prepared.compilable) return false;
   add_compile_log(out, p.source->path, p.prepared.text, facts.log);
+  for (int line : facts.endless_loops) {
+    // Compilers may take such a loop as never reached, or hang on it; either
+    // way the code after it means nothing.
+    out.warning(p.source->path, line,
+                "this loop can never end: it has no condition and no break, return or "
+                "discard, so the GPU either hangs on it or treats the code after it as "
+                "unreachable");
+  }
   if (facts.compiled && facts.max_depth > kMaxSyntaxDepth) {
     // glslang copes; the GL driver's compiler recurses once per level and
     // runs out of stack (Mesa 22 crashes on a sum of some 15000 terms), so

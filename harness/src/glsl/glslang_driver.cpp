@@ -150,6 +150,14 @@ class FactCollector : public glslang::TIntermTraverser {
     use(to_std(symbol->getName()), symbol->getLoc().line);
   }
 
+  bool visitLoop(glslang::TVisit, glslang::TIntermLoop* node) override {
+    note_depth(*node);
+    if (always_true(node->getTest()) && !can_leave(node->getBody())) {
+      facts_.endless_loops.push_back(node->getLoc().line);
+    }
+    return true;
+  }
+
   bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
     note_depth(*node);
     return true;
@@ -176,6 +184,31 @@ class FactCollector : public glslang::TIntermTraverser {
   }
 
  private:
+  // `for (;;)` has no test; `while (true)` a constant one.
+  static bool always_true(const glslang::TIntermTyped* test) {
+    if (test == nullptr) return true;
+    const glslang::TIntermConstantUnion* constant = test->getAsConstantUnion();
+    return constant != nullptr && constant->getConstArray().size() == 1 &&
+           constant->getConstArray()[0].getType() == glslang::EbtBool &&
+           constant->getConstArray()[0].getBConst();
+  }
+
+  // Whether the body holds a break, return or discard anywhere. A break of
+  // an inner loop counts too: a missed warning is better than a false one.
+  static bool can_leave(TIntermNode* body) {
+    struct ExitFinder : glslang::TIntermTraverser {
+      bool found = false;
+      bool visitBranch(glslang::TVisit, glslang::TIntermBranch* branch) override {
+        const glslang::TOperator op = branch->getFlowOp();
+        found = found || op == glslang::EOpBreak || op == glslang::EOpReturn ||
+                op == glslang::EOpKill || op == glslang::EOpTerminateInvocation;
+        return !found;
+      }
+    } finder;
+    if (body != nullptr) body->traverse(&finder);
+    return finder.found;
+  }
+
   // The deepest node so far and its line (`depth` counts its ancestors).
   void note_depth(const TIntermNode& node) {
     if (depth + 1 <= facts_.max_depth) return;

@@ -36,6 +36,9 @@ struct StageFacts {
   // other), and the line of its deepest node.
   int max_depth = 0;
   int deepest_line = 0;
+  // Lines of loops that cannot end: no condition (or a constant true one)
+  // and no break, return or discard in the body.
+  std::vector<int> endless_loops;
 };
 
 struct ProgramFacts {

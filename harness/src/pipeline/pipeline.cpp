@@ -719,6 +719,22 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
   return best;
 }
 
+namespace {
+
+// The backend's warnings about a render that worked (NaN or infinite
+// colours), addressed to the student's shader with the usual causes.
+void tell_render_warnings(const Diagnostics& warnings, const SceneSpec& scene, const TaskSpec& task,
+                          const fs::path& student_dir, Diagnostics& out) {
+  for (const Diagnostic& d : warnings) {
+    out.warning(display_path(student_dir / task.fragment_file), 0,
+                "in scene '" + scene.id + "', " + d.message +
+                    ": look for a division by zero, normalize() of a zero vector, or sqrt(), "
+                    "log() or pow() of a negative number");
+  }
+}
+
+}  // namespace
+
 TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   set_task(task.id);
   struct TaskDone {
@@ -741,6 +757,7 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   FlipOptions flip;
   flip.pixels_per_degree = sheet_.pixels_per_degree;
   flip.threads = options_.flip_threads;
+  bool told_render_warnings = false;  // once per task: every scene would say the same
   bool any_error = false;
   for (const SceneSpec* scene : scenes) {
     SceneResult s = unrendered(*scene);
@@ -762,6 +779,10 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
       result.diagnostics.append(reference_image->warnings);
       s.rendered = true;
       s.student = std::move(image.value());
+      if (!told_render_warnings && !image.diagnostics().empty()) {
+        tell_render_warnings(image.diagnostics(), *scene, task, student_dir, result.diagnostics);
+        told_render_warnings = true;
+      }
       s.reference = reference_image->image;
       s.reference_origin = reference_image->origin;
       {

@@ -30,6 +30,7 @@
 #include "render/osmesa_backend.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
@@ -902,6 +903,18 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
   Image image(call.width, call.height);
   const auto w = static_cast<std::size_t>(call.width);
   const auto h = static_cast<std::size_t>(call.height);
+  // Clamped below like a display would, NaN to 0; but a shader that computes
+  // them has a bug the picture alone does not name.
+  std::size_t non_finite = 0;
+  for (std::size_t i = 0; i < w * h * 4; ++i) {
+    if (i % 4 != 3 && !std::isfinite(readback_[i])) ++non_finite;
+  }
+  if (non_finite > 0) {
+    diagnostics.warning({}, 0,
+                        std::to_string(non_finite) +
+                            " colour values the shaders computed are NaN or infinite (drawn as " +
+                            "black or white)");
+  }
   for (std::size_t y = 0; y < h; ++y) {
     const float* src = readback_.data() + (h - 1 - y) * w * 4;
     float* dst = image.pixels.data() + y * w * 3;

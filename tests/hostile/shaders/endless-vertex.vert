@@ -1,0 +1,22 @@
+#version 330 core
+// Hostile case: an endless loop in the vertex shader.
+
+layout(location = 0) in vec3 aPosition;  // object space
+layout(location = 1) in vec3 aNormal;    // object space, unit length
+
+uniform mat4 uModel;         // object -> world
+uniform mat4 uView;          // world -> eye
+uniform mat4 uProjection;    // eye -> clip
+uniform mat3 uNormalMatrix;  // transpose(inverse(mat3(uModel)))
+
+out vec3 vWorldPos;     // surface point, world space
+out vec3 vWorldNormal;  // normal, world space (not unit length after interpolation)
+
+void main() {
+    vec4 worldPos = uModel * vec4(aPosition, 1.0);
+    vWorldPos = worldPos.xyz;
+    vWorldNormal = uNormalMatrix * aNormal;  // normalised per fragment
+    float k = 0.0;
+    while (uModel[3][3] > 0.0) { k += 1.0; if (k < -1.0) break; }
+    gl_Position = uProjection * uView * worldPos + vec4(k);
+}
