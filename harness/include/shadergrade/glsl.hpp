@@ -2,14 +2,30 @@
 // compile each stage, link, and check the interface against the sheet's contract.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shadergrade/diagnostics.hpp"
 
 namespace sg {
 
-enum class ShaderStage { vertex, fragment };
+// Graded tasks use vertex and fragment shaders; `shadergrade validate` checks
+// any stage glslang knows.
+enum class ShaderStage { vertex, fragment, geometry, tess_control, tess_evaluation, compute };
+
+// "vertex shader", "tessellation control shader", ...
+const char* stage_noun(ShaderStage stage);
+
+// glslang's short names: "vert", "frag", "geom", "tesc", "tese", "comp".
+const char* stage_short_name(ShaderStage stage);
+std::optional<ShaderStage> stage_from_short_name(std::string_view name);
+
+// The stage a file's name gives: glslang's extensions (.vert .frag .geom
+// .tesc .tese .comp), also .vs .fs .gs, and a second extension before
+// .glsl ("blur.frag.glsl"). None for any other name.
+std::optional<ShaderStage> stage_from_path(std::string_view path);
 
 struct ShaderSource {
   ShaderStage stage = ShaderStage::vertex;
@@ -38,9 +54,17 @@ struct ReflectedProgram {
   std::vector<InterfaceVariable> outputs;
 };
 
+// The version every stage assumes when it has no #version: GLSL 1.10, as
+// the GL specification and `glslangValidator -d` have it.
+inline constexpr int kDefaultGlslVersion = 110;
+
 struct ValidationOptions {
-  int required_version = 330;  // every stage must say "#version <this> core"
-  bool require_core_profile = true;
+  // Every stage must say "#version <this> core". 0: any version glslang
+  // accepts, as the file's own #version says (kDefaultGlslVersion without
+  // one; "100", "300 es" ... select OpenGL ES); the profile is then the
+  // file's too.
+  int required_version = 330;
+  bool require_core_profile = true;  // only with a required_version
 };
 
 struct ValidationResult {
@@ -59,7 +83,9 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
                                   const ShaderInterface& contract,
                                   const ValidationOptions& options = {});
 
-// Compiles a single stage (no link, no interface check).
+// Compiles a single stage and links it as a program of that stage alone, as
+// `glslangValidator -l` does: a missing main() or a geometry shader without
+// its primitive layouts is an error. No interface check.
 Diagnostics validate_stage(const ShaderSource& source, const ValidationOptions& options = {});
 
 }  // namespace sg

@@ -114,6 +114,9 @@ struct SheetSpec {
   // shaders may be absent where baked images of them stand in.
   std::filesystem::path mistakes_file;
   ShaderInterface interface;
+  // The GLSL version and profile every task's shaders must declare; the
+  // grader and `shadergrade validate --sheet` both check them from here.
+  ValidationOptions validation;
   std::vector<TaskSpec> tasks;
   std::vector<SceneSpec> scenes;
 

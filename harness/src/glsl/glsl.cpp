@@ -18,8 +18,13 @@ namespace {
 // many a student gains nothing from more.
 constexpr std::size_t kMaxMessagesPerFile = 200;
 
-const char* stage_noun(ShaderStage stage) {
-  return stage == ShaderStage::vertex ? "vertex shader" : "fragment shader";
+constexpr ShaderStage kAllStages[] = {ShaderStage::vertex,          ShaderStage::fragment,
+                                      ShaderStage::geometry,        ShaderStage::tess_control,
+                                      ShaderStage::tess_evaluation, ShaderStage::compute};
+
+// What glslang assumes for a stage without #version.
+int default_version(const ValidationOptions& options) {
+  return options.required_version == 0 ? kDefaultGlslVersion : options.required_version;
 }
 
 std::string_view line_text(std::string_view text, int line) {
@@ -120,7 +125,8 @@ PreparedStage prepare(const ShaderSource& source, ShaderStage stage,
   p.stage = stage;
   p.prepared = glsl::prepare_source(source.path, source.text);
   p.diagnostics.append(p.prepared.issues);
-  if (p.prepared.compilable) {
+  // Without a required version, glslang itself judges the file's #version.
+  if (p.prepared.compilable && options.required_version != 0) {
     p.diagnostics.append(glsl::check_version(source.path, p.prepared.text, options));
   }
   return p;
@@ -140,10 +146,7 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
   if (!p.prepared.compilable) return false;
   add_compile_log(out, p.source->path, p.prepared.text, facts.log);
   if (!facts.compiled) {
-    bool any_error = false;
-    for (const glsl::LogEntry& e : facts.log)
-      any_error = any_error || e.severity == Severity::error;
-    if (!any_error) {
+    if (!glsl::has_error(facts.log)) {
       out.error(p.source->path, 0,
                 std::string("glslang rejected the ") + stage_noun(p.stage) +
                     " without saying why; a shader too large or too deeply nested for the "
@@ -153,7 +156,76 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
   return facts.compiled && !p.diagnostics.has_errors();
 }
 
+// The link of one stage alone only has messages without a line ("Linking
+// fragment stage: Missing entry point: ..."): they are about the whole file.
+void add_stage_link_log(Diagnostics& out, const ShaderSource& source,
+                        const glsl::StageFacts& facts) {
+  for (const glsl::LogEntry& e : facts.link_log)
+    out.add({e.severity, source.path, e.line, 0, e.message});
+  if (!facts.linked_alone && !glsl::has_error(facts.link_log)) {
+    out.error(source.path, 0,
+              std::string("glslang could not link the ") + stage_noun(source.stage) +
+                  " and gave no reason");
+  }
+}
+
 }  // namespace
+
+const char* stage_noun(ShaderStage stage) {
+  switch (stage) {
+    case ShaderStage::vertex:
+      return "vertex shader";
+    case ShaderStage::fragment:
+      return "fragment shader";
+    case ShaderStage::geometry:
+      return "geometry shader";
+    case ShaderStage::tess_control:
+      return "tessellation control shader";
+    case ShaderStage::tess_evaluation:
+      return "tessellation evaluation shader";
+    case ShaderStage::compute:
+      return "compute shader";
+  }
+  return "shader";
+}
+
+const char* stage_short_name(ShaderStage stage) {
+  switch (stage) {
+    case ShaderStage::vertex:
+      return "vert";
+    case ShaderStage::fragment:
+      return "frag";
+    case ShaderStage::geometry:
+      return "geom";
+    case ShaderStage::tess_control:
+      return "tesc";
+    case ShaderStage::tess_evaluation:
+      return "tese";
+    case ShaderStage::compute:
+      return "comp";
+  }
+  return "";
+}
+
+std::optional<ShaderStage> stage_from_short_name(std::string_view name) {
+  for (ShaderStage stage : kAllStages) {
+    if (name == stage_short_name(stage)) return stage;
+  }
+  return std::nullopt;
+}
+
+std::optional<ShaderStage> stage_from_path(std::string_view path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  if (name.ends_with(".glsl")) name.remove_suffix(5);
+  const std::size_t dot = name.rfind('.');
+  if (dot == std::string_view::npos || dot == 0) return std::nullopt;
+  const std::string_view ext = name.substr(dot + 1);
+  if (ext == "vs") return ShaderStage::vertex;
+  if (ext == "fs") return ShaderStage::fragment;
+  if (ext == "gs") return ShaderStage::geometry;
+  return stage_from_short_name(ext);
+}
 
 ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource& fragment,
                                   const ShaderInterface& contract,
@@ -164,13 +236,13 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
 
   glsl::ProgramFacts facts;
   if (vs.prepared.compilable && fs.prepared.compilable) {
-    facts = glsl::compile_and_link(vs.prepared.text, fs.prepared.text, options.required_version);
+    facts = glsl::compile_and_link(vs.prepared.text, fs.prepared.text, default_version(options));
   } else if (vs.prepared.compilable) {
     facts.vertex = glsl::compile_stage(ShaderStage::vertex, vs.prepared.text,
-                                       options.required_version, &facts.internal_error);
+                                       default_version(options), &facts.internal_error);
   } else if (fs.prepared.compilable) {
     facts.fragment = glsl::compile_stage(ShaderStage::fragment, fs.prepared.text,
-                                         options.required_version, &facts.internal_error);
+                                         default_version(options), &facts.internal_error);
   }
 
   Diagnostics& d = result.diagnostics;
@@ -230,11 +302,11 @@ Diagnostics validate_stage(const ShaderSource& source, const ValidationOptions& 
   glsl::StageFacts facts;
   std::optional<std::string> internal_error;
   if (p.prepared.compilable) {
-    facts = glsl::compile_stage(source.stage, p.prepared.text, options.required_version,
-                                &internal_error);
+    facts = glsl::compile_stage(source.stage, p.prepared.text, default_version(options),
+                                &internal_error, /*link_alone=*/true);
   }
   Diagnostics d;
-  report_stage(d, p, facts);
+  if (report_stage(d, p, facts)) add_stage_link_log(d, source, facts);
   if (internal_error) add_internal_error(d, *internal_error);
   return d;
 }

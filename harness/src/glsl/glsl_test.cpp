@@ -844,5 +844,83 @@ TEST(ValidateStage, EmptyAndOptions) {
   EXPECT_TRUE(validate_stage(frag(f)).has_errors());
 }
 
+TEST(ValidateStage, LinksTheStageAloneSoAMissingMainIsAnError) {
+  const std::string f = replace(phong_frag(), "void main()", "void shade()");
+  const Diagnostics d = validate_stage(frag(f));
+  EXPECT_EQ(the_one(d, "Missing entry point").line, 0) << d.to_string();
+  EXPECT_EQ(the_one(d, "Missing entry point").file, kFragPath);
+}
+
+ValidationOptions any_version() {
+  ValidationOptions o;
+  o.required_version = 0;
+  return o;
+}
+
+TEST(ValidateStage, AnyVersionTakesTheFilesOwnAndDefaultsTo110) {
+  EXPECT_TRUE(validate_stage(vert("#version 120\nattribute vec3 p;\n"
+                                  "void main() { gl_Position = vec4(p, 1.0); }\n"),
+                             any_version())
+                  .empty());
+  // Without #version: 1.10, where `in` is no storage qualifier yet.
+  const Diagnostics d = validate_stage(
+      vert("in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n"), any_version());
+  EXPECT_TRUE(d.has_errors());
+  EXPECT_EQ(d.items()[0].line, 1) << d.to_string();
+  EXPECT_TRUE(
+      validate_stage(frag("void main() { gl_FragColor = vec4(1.0); }\n"), any_version()).empty());
+  EXPECT_TRUE(validate_stage(frag("#version 300 es\nprecision mediump float;\nout vec4 c;\n"
+                                  "void main() { c = vec4(1.0); }\n"),
+                             any_version())
+                  .empty());
+  EXPECT_TRUE(validate_stage(frag("#version 300\nvoid main() {}\n"), any_version()).has_errors());
+  // The graded rules still apply when a version is required.
+  EXPECT_TRUE(validate_stage(frag("#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n"))
+                  .has_errors());
+}
+
+TEST(ValidateStage, EveryStage) {
+  const ShaderSource geom{ShaderStage::geometry, "a.geom",
+                          "#version 150\nlayout(points) in;\n"
+                          "layout(points, max_vertices = 1) out;\nvoid main() { EmitVertex(); }\n"};
+  EXPECT_TRUE(validate_stage(geom, any_version()).empty())
+      << validate_stage(geom, any_version()).to_string();
+  const ShaderSource comp{ShaderStage::compute, "a.comp",
+                          "#version 430\nlayout(local_size_x = 8) in;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(comp, any_version()).empty());
+  const ShaderSource tesc{ShaderStage::tess_control, "a.tesc",
+                          "#version 400\nlayout(vertices = 3) out;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(tesc, any_version()).empty());
+  const ShaderSource tese{ShaderStage::tess_evaluation, "a.tese",
+                          "#version 400\nlayout(triangles) in;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(tese, any_version()).empty());
+  // A geometry shader's layouts are checked when it is linked.
+  const ShaderSource bare{ShaderStage::geometry, "b.geom", "#version 150\nvoid main() {}\n"};
+  EXPECT_EQ(validate_stage(bare, any_version()).items().at(0).line, 0);
+  // Compute shaders came with 4.30.
+  const ShaderSource old_comp{ShaderStage::compute, "c.comp", "#version 420\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(old_comp, any_version()).has_errors());
+}
+
+TEST(StageFromPath, ExtensionsAndCompoundGlsl) {
+  EXPECT_EQ(stage_from_path("a/b.vert"), ShaderStage::vertex);
+  EXPECT_EQ(stage_from_path("b.vs"), ShaderStage::vertex);
+  EXPECT_EQ(stage_from_path("b.frag"), ShaderStage::fragment);
+  EXPECT_EQ(stage_from_path("b.fs"), ShaderStage::fragment);
+  EXPECT_EQ(stage_from_path("b.geom"), ShaderStage::geometry);
+  EXPECT_EQ(stage_from_path("b.gs"), ShaderStage::geometry);
+  EXPECT_EQ(stage_from_path("b.tesc"), ShaderStage::tess_control);
+  EXPECT_EQ(stage_from_path("b.tese"), ShaderStage::tess_evaluation);
+  EXPECT_EQ(stage_from_path("b.comp"), ShaderStage::compute);
+  EXPECT_EQ(stage_from_path("dir.frag/blur.comp.glsl"), ShaderStage::compute);
+  EXPECT_EQ(stage_from_path("b.glsl"), std::nullopt);
+  EXPECT_EQ(stage_from_path("b.txt"), std::nullopt);
+  EXPECT_EQ(stage_from_path("vert"), std::nullopt);
+  EXPECT_EQ(stage_from_path(".vert"), std::nullopt);
+  EXPECT_EQ(stage_from_path("dir.vert/b"), std::nullopt);
+  EXPECT_EQ(stage_from_short_name("tese"), ShaderStage::tess_evaluation);
+  EXPECT_EQ(stage_from_short_name("fragment"), std::nullopt);
+}
+
 }  // namespace
 }  // namespace sg

@@ -68,7 +68,27 @@ void run_with_large_stack(const std::function<void()>& fn) {
 }
 
 EShLanguage to_glslang(ShaderStage stage) {
-  return stage == ShaderStage::vertex ? EShLangVertex : EShLangFragment;
+  switch (stage) {
+    case ShaderStage::vertex:
+      return EShLangVertex;
+    case ShaderStage::fragment:
+      return EShLangFragment;
+    case ShaderStage::geometry:
+      return EShLangGeometry;
+    case ShaderStage::tess_control:
+      return EShLangTessControl;
+    case ShaderStage::tess_evaluation:
+      return EShLangTessEvaluation;
+    case ShaderStage::compute:
+      return EShLangCompute;
+  }
+  return EShLangVertex;
+}
+
+// The profile glslang assumes with the default version: core from 1.50 on,
+// where profiles begin; none before (1.10 has none, and 1.00 is ES).
+EProfile default_profile(int default_version) {
+  return default_version >= 150 ? ECoreProfile : ENoProfile;
 }
 
 constexpr auto kMessages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
@@ -260,9 +280,10 @@ void parse_into(glslang::TShader& shader, const std::string& text, int default_v
   const char* strings[] = {text.c_str()};
   const int lengths[] = {static_cast<int>(text.size())};
   shader.setStringsWithLengths(strings, lengths, 1);
-  facts.compiled = shader.parse(GetDefaultResources(), default_version, ECoreProfile,
-                                /*forceDefaultVersionAndProfile=*/false,
-                                /*forwardCompatible=*/false, kMessages);
+  facts.compiled =
+      shader.parse(GetDefaultResources(), default_version, default_profile(default_version),
+                   /*forceDefaultVersionAndProfile=*/false,
+                   /*forwardCompatible=*/false, kMessages);
   facts.log = parse_info_log(shader.getInfoLog());
   // Declarations parsed before an error are kept too: a mistyped uniform
   // often causes the compile error the student is looking at.
@@ -284,13 +305,18 @@ std::string describe(const std::exception_ptr& error) {
 }  // namespace
 
 StageFacts compile_stage(ShaderStage stage, const std::string& text, int default_version,
-                         std::optional<std::string>* internal_error) {
+                         std::optional<std::string>* internal_error, bool link_alone) {
   StageFacts facts;
   try {
     initialize_glslang_once();
     run_with_large_stack([&] {
       glslang::TShader shader(to_glslang(stage));
       parse_into(shader, text, default_version, facts);
+      if (!link_alone || !facts.compiled) return;
+      glslang::TProgram program;  // destroyed before the shader
+      program.addShader(&shader);
+      facts.linked_alone = program.link(kMessages);
+      facts.link_log = parse_info_log(program.getInfoLog());
     });
   } catch (...) {
     facts.compiled = false;

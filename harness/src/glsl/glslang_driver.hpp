@@ -32,6 +32,9 @@ struct StageFacts {
   // Names of global variables and block members referenced in the code, with
   // the line of the first reference (0 when glslang gave none).
   std::map<std::string, int> used;
+  // compile_stage with link_alone: the stage linked as a program by itself.
+  bool linked_alone = false;
+  std::vector<LogEntry> link_log;
 };
 
 struct ProgramFacts {
@@ -44,11 +47,16 @@ struct ProgramFacts {
   std::optional<std::string> internal_error;  // glslang threw or could not start
 };
 
-// Compiles one stage (`text` already prepared). Never throws.
+// Compiles one stage (`text` already prepared) and, with `link_alone` and
+// when it compiled, links it as a program of that one stage. A source
+// without #version is compiled as `default_version`, core profile from 150.
+// Never throws.
 StageFacts compile_stage(ShaderStage stage, const std::string& text, int default_version,
-                         std::optional<std::string>* internal_error = nullptr);
+                         std::optional<std::string>* internal_error = nullptr,
+                         bool link_alone = false);
 
 // Compiles both stages and, when both compiled, links and reflects. Never throws.
+// `default_version` as for compile_stage.
 ProgramFacts compile_and_link(const std::string& vertex_text, const std::string& fragment_text,
                               int default_version);
 

@@ -119,4 +119,10 @@ std::vector<LogEntry> parse_info_log(std::string_view log) {
   return out;
 }
 
+bool has_error(const std::vector<LogEntry>& log) {
+  for (const LogEntry& e : log)
+    if (e.severity == Severity::error) return true;
+  return false;
+}
+
 }  // namespace sg::glsl

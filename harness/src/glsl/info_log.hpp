@@ -21,4 +21,7 @@ struct LogEntry {
 // Messages are made valid UTF-8 (bad bytes become "\xNN").
 std::vector<LogEntry> parse_info_log(std::string_view log);
 
+// Whether any of the messages is an error.
+bool has_error(const std::vector<LogEntry>& log);
+
 }  // namespace sg::glsl

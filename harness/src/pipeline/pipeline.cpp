@@ -423,7 +423,8 @@ Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
   set_activity("compiling the shaders of task '" + task.id + "' in " + display_path(dir));
   {
     Stopwatch watch(times_.validate);
-    ValidationResult validation = validate_program(*vertex, *fragment, sheet_.interface);
+    ValidationResult validation =
+        validate_program(*vertex, *fragment, sheet_.interface, sheet_.validation);
     diagnostics.append(validation.diagnostics);
     if (!validation.ok()) return diagnostics;
   }
