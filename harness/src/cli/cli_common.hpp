@@ -122,5 +122,6 @@ Command add_grade_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
 Command add_kit_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_validate_command(CLI::App& app);
 
 }  // namespace sg::cli

@@ -24,10 +24,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("shadergrade ") + SHADERGRADE_VERSION);
 
   const std::vector<sg::cli::Command> commands = {
-      sg::cli::add_check_command(app),   sg::cli::add_bake_command(app),
-      sg::cli::add_compare_command(app), sg::cli::add_calibrate_command(app),
-      sg::cli::add_grade_command(app),   sg::cli::add_merge_command(app),
-      sg::cli::add_kit_command(app),     sg::cli::add_view_command(app),
+      sg::cli::add_check_command(app),    sg::cli::add_bake_command(app),
+      sg::cli::add_compare_command(app),  sg::cli::add_calibrate_command(app),
+      sg::cli::add_grade_command(app),    sg::cli::add_merge_command(app),
+      sg::cli::add_kit_command(app),      sg::cli::add_view_command(app),
+      sg::cli::add_validate_command(app),
   };
 
   if (argc == 1) {
