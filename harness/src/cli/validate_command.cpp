@@ -1,5 +1,8 @@
 // `shadergrade validate`: glslang's verdict on shader files, without
 // rendering, in a compiler's message format, for editors and quick checks.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -35,6 +38,32 @@ void print_lint(const Diagnostics& diagnostics) {
   }
   std::cout.flush();
 }
+
+// glslang prints all its built-in declarations on stdout when they fail to
+// parse (a compute shader of GLSL 1.10 to 1.40 makes it so), which would bury
+// the messages an editor reads. Its stdout goes nowhere while this lives.
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::fflush(stdout);
+    saved_ = dup(STDOUT_FILENO);
+    const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) dup2(null, STDOUT_FILENO);
+    if (null >= 0) close(null);
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      dup2(saved_, STDOUT_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 // The rules to check against: any version, or the sheet's.
 struct Rules {
@@ -127,10 +156,12 @@ int run_validate(const ValidateOptions& opt) {
     if (!in.usable()) {
       unusable = true;
     } else if (program && i == program->first) {
+      const QuietStdout quiet;
       d = validate_program(in.source, inputs[program->second].source, rules->sheet->interface,
                            rules->options)
               .diagnostics;
     } else if (!program || i != program->second) {
+      const QuietStdout quiet;
       d = validate_stage(in.source, rules->options);
     }
     print_lint(d);
@@ -153,7 +184,8 @@ Command add_validate_command(CLI::App& app) {
       "linked alone, like `glslangValidator -l -d FILE`: the stage comes from the extension\n"
       "(.vert .frag .geom .tesc .tese .comp, .vs .fs .gs, x.frag.glsl) or --stage; the version\n"
       "from the file's own #version (1.10 without one; `100`, `300 es` ... are OpenGL ES).\n"
-      "Lines are the file's own: `#line` directives are ignored, unlike glslangValidator.\n\n"
+      "Lines are the file's own: a well-formed `#line` is ignored, unlike in glslangValidator,\n"
+      "so that an editor jumps to the right line.\n\n"
       "With --sheet, the sheet's rules apply instead (`#version 330 core`); with --task too,\n"
       "a vertex and a fragment shader given together are linked and checked against the\n"
       "task's interface, as grading does.\n\n"
