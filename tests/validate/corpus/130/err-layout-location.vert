@@ -1,0 +1,6 @@
+#version 130
+layout(location = 0) in vec3 aPosition;
+
+void main() {
+  gl_Position = vec4(aPosition, 1.0);
+}

@@ -1,0 +1,6 @@
+#version 300 es
+precision mediump float;
+
+void main() {
+  gl_FragColor = vec4(1.0);
+}

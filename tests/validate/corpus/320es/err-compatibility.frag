@@ -1,0 +1,3 @@
+#version 320 compatibility
+void main() {
+}

@@ -1,0 +1,7 @@
+#version 410
+shared float scratch[16];
+out vec4 color;
+
+void main() {
+  color = vec4(scratch[0]);
+}

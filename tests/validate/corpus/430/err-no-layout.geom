@@ -1,0 +1,4 @@
+#version 430
+void main() {
+  EmitVertex();
+}
