@@ -69,7 +69,7 @@ class QuietStdout {
 struct Rules {
   ValidationOptions options{.required_version = 0, .require_core_profile = false};
   std::optional<SheetSpec> sheet;
-  const TaskSpec* task = nullptr;  // points into *sheet
+  std::optional<TaskSpec> task;
 };
 
 // Loads the sheet and finds the task; prints why not and returns nullopt.
@@ -82,14 +82,15 @@ std::optional<Rules> load_rules(const ValidateOptions& opt) {
   rules.sheet = std::move(sheet.value());
   rules.options = rules.sheet->validation;
   if (opt.task.empty()) return rules;
-  rules.task = rules.sheet->find_task(opt.task);
-  if (rules.task == nullptr) {
+  const TaskSpec* task = rules.sheet->find_task(opt.task);
+  if (task == nullptr) {
     std::string ids;
     for (const TaskSpec& t : rules.sheet->tasks) ids += (ids.empty() ? "" : ", ") + t.id;
     std::cerr << "error: the sheet " << opt.sheet << " has no task '" << opt.task
               << "'; its tasks are: " << ids << "\n";
     return std::nullopt;
   }
+  rules.task = *task;
   return rules;
 }
 
@@ -146,7 +147,7 @@ int run_validate(const ValidateOptions& opt) {
 
   std::vector<Input> inputs;
   for (const std::string& path : opt.files) inputs.push_back(read_input(path, forced));
-  const auto program = rules->task != nullptr ? task_program(inputs) : std::nullopt;
+  const auto program = rules->task ? task_program(inputs) : std::nullopt;
 
   bool unusable = false;
   bool errors = false;
