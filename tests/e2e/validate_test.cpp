@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -266,6 +267,18 @@ struct Verdict {
   bool builtins_failed = false;
 };
 
+// Calls fn(0) ... fn(n - 1) on two threads: the machine has two cores, and
+// each call mostly waits for a process.
+void on_two_threads(std::size_t n, const std::function<void(std::size_t)>& fn) {
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) fn(i);
+  };
+  auto other = std::async(std::launch::async, work);
+  work();
+  other.get();
+}
+
 // Reads one glslangValidator message into `v` unless it has one already.
 void take_message(const std::string& line, Verdict& v) {
   if (line.find("Unable to parse built-ins") != std::string::npos) v.builtins_failed = true;
@@ -307,7 +320,10 @@ std::vector<Verdict> glslang_verdicts(const std::string& validator,
   std::vector<Verdict> out(cases.size());
   std::map<std::string, std::vector<std::size_t>> by_stage;
   for (std::size_t i = 0; i < cases.size(); ++i) by_stage[cases[i].stage].push_back(i);
-  for (const auto& [stage, indices] : by_stage) {
+  const std::vector<std::pair<std::string, std::vector<std::size_t>>> stages(by_stage.begin(),
+                                                                             by_stage.end());
+  on_two_threads(stages.size(), [&](std::size_t s) {
+    const auto& [stage, indices] = stages[s];
     std::string command = quoted(validator) + " -d -S " + stage;
     std::map<std::string, std::size_t> named;
     for (std::size_t i : indices) {
@@ -324,19 +340,14 @@ std::vector<Verdict> glslang_verdicts(const std::string& validator,
         take_message(line, *current);
       }
     }
-  }
+  });
   std::vector<std::size_t> compiled;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (out[i].compiles) compiled.push_back(i);
   }
-  auto link_half = [&](std::size_t first) {
-    for (std::size_t k = first; k < compiled.size(); k += 2) {
-      out[compiled[k]] = glslang_linked_verdict(validator, cases[compiled[k]]);
-    }
-  };
-  auto other = std::async(std::launch::async, link_half, 1);
-  link_half(0);
-  other.get();
+  on_two_threads(compiled.size(), [&](std::size_t k) {
+    out[compiled[k]] = glslang_linked_verdict(validator, cases[compiled[k]]);
+  });
   return out;
 }
 
@@ -427,17 +438,26 @@ TEST(ValidateCorpus, AgreesWithGlslangValidator) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Case> cases = build_cases(dir.path());
   std::string problems;
-  const std::vector<Verdict> ours = shadergrade_verdicts(cases, problems);
+  // One process of ours beside glslangValidator's.
+  auto ours_later =
+      std::async(std::launch::async, [&] { return shadergrade_verdicts(cases, problems); });
   const std::vector<Verdict> theirs = glslang_verdicts(validator, cases);
+  const std::vector<Verdict> ours = ours_later.get();
   EXPECT_EQ(problems, "");
 
   std::string table;
   std::string mislabelled;
   int disagreements = 0, rejected = 0, builtins_failed = 0;
+  std::map<std::string, std::pair<int, int>> per_mutation;  // cases, rejected
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Verdict& a = ours[i];
     const Verdict& b = theirs[i];
     rejected += b.compiles ? 0 : 1;
+    if (!cases[i].original) {
+      const std::string tag = cases[i].name.substr(cases[i].name.rfind('['));
+      ++per_mutation[tag].first;
+      per_mutation[tag].second += b.compiles ? 0 : 1;
+    }
     if (cases[i].original && b.compiles != cases[i].expect_valid) {
       mislabelled += "  " + cases[i].name + ": glslangValidator says " + describe(b) + "\n";
     }
@@ -456,6 +476,9 @@ TEST(ValidateCorpus, AgreesWithGlslangValidator) {
       "%zu cases (%zu corpus files and their mutations), %d rejected by glslang (%d of them "
       "failing on its built-ins, verdicts compared only), %.1f s\n",
       cases.size(), corpus_files().size(), rejected, builtins_failed, seconds);
+  for (const auto& [tag, counts] : per_mutation) {
+    std::printf("  %-12s %3d mutants, %3d rejected\n", tag.c_str(), counts.first, counts.second);
+  }
   EXPECT_EQ(mislabelled, "") << "corpus files whose name (err-*) says the opposite:\n"
                              << mislabelled;
   EXPECT_EQ(disagreements, 0) << disagreements << " of " << cases.size() << " cases disagree:\n"
