@@ -487,8 +487,8 @@ TEST(ValidateCorpus, AgreesWithGlslangValidator) {
   EXPECT_GT(rejected, static_cast<int>(cases.size()) / 2);
 }
 
-// glslangValidator honours `#line`; `validate` reports the file's own lines,
-// which is what an editor needs to jump to.
+// glslangValidator honours `#line`; `validate` ignores it, as grading does,
+// and reports the file's own lines, which is what an editor needs to jump to.
 TEST(ValidateCommand, ReportsPhysicalLinesWhereGlslangHonoursLineDirectives) {
   const std::string validator = glslang_validator();
   ASSERT_FALSE(validator.empty());
@@ -507,6 +507,17 @@ TEST(ValidateCommand, ReportsPhysicalLinesWhereGlslangHonoursLineDirectives) {
       << ours.output;
   const Verdict theirs = glslang_linked_verdict(validator, {"lines", file, "frag"});
   EXPECT_EQ(theirs.first_error_line, 102) << theirs.first_error;
+
+  // Every #line is ignored, a malformed one too: line numbers stay the file's.
+  const fs::path malformed = dir.path() / "malformed.frag";
+  write_text(malformed,
+             "#version 330 core\n"
+             "#line 10 5 6\n"
+             "out vec4 color;\n"
+             "void main() { color = vec4(1.0); }\n");
+  const CommandResult passes = run_shadergrade("validate " + quoted(malformed.string()));
+  EXPECT_EQ(passes.exit_code, 0) << passes.output;
+  EXPECT_FALSE(glslang_linked_verdict(validator, {"malformed", malformed, "frag"}).compiles);
 }
 
 TEST(ValidateCommand, AllGoodIsSilentAndExitsZero) {

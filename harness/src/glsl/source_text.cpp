@@ -101,28 +101,8 @@ std::string_view read_word(std::string_view t, std::size_t& i) {
   return t.substr(start, i - start);
 }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-// Whether the directive's rest, from `i` (after "line"), is one or two
-// numbers and nothing but blanks or a comment after them.
-bool well_formed_line_arguments(std::string_view t, std::size_t i) {
-  for (int numbers = 0; numbers < 2; ++numbers) {
-    const std::size_t start = i;
-    while (i < t.size() && is_blank(t[i])) ++i;
-    if (numbers > 0 && (i == t.size() || !is_digit(t[i]))) {
-      i = start;
-      break;
-    }
-    if (i == start || i == t.size() || !is_digit(t[i])) return false;
-    while (i < t.size() && is_digit(t[i])) ++i;
-  }
-  while (i < t.size() && is_blank(t[i])) ++i;
-  return i == t.size() || t[i] == '\n' || t[i] == '/';
-}
-
 // "#line N" would make glslang report lines other than the file's own, which
 // are what a student needs; the directive has no other effect worth keeping.
-// A malformed one is left for glslang to report.
 void blank_line_directives(std::string& t) {
   bool at_line_start = true;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -140,9 +120,8 @@ void blank_line_directives(std::string& t) {
     } else if (c == '#' && at_line_start) {
       std::size_t j = i + 1;
       while (j < t.size() && is_blank(t[j])) ++j;
-      const bool is_line = t.compare(j, 4, "line") == 0 &&
-                           (j + 4 >= t.size() || !is_ident_char(t[j + 4])) &&
-                           well_formed_line_arguments(t, j + 4);
+      const bool is_line =
+          t.compare(j, 4, "line") == 0 && (j + 4 >= t.size() || !is_ident_char(t[j + 4]));
       std::size_t k = i;
       for (; k < t.size() && t[k] != '\n'; ++k) {
         if (t[k] == '\\' && k + 1 < t.size() && t[k + 1] == '\n') {

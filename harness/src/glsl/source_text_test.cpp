@@ -42,17 +42,6 @@ TEST(PrepareSource, BlanksLineDirectivesSoLinesStayThePhysicalOnes) {
   EXPECT_EQ(p.text, "#version 330 core\n" + std::string(14, ' ') + "\n// #line 5\nx;\n");
 }
 
-TEST(PrepareSource, LeavesMalformedLineDirectivesForTheCompiler) {
-  // Blanking them would hide an error that every driver reports.
-  for (const std::string directive :
-       {"#line", "#line x", "#line 4 5 6", "#line 4 name", "#line 1e3", "#linex 3"}) {
-    const std::string text = "#version 330 core\n" + directive + "\n";
-    EXPECT_EQ(prepare_source("a.frag", text).text, text) << directive;
-  }
-  EXPECT_EQ(prepare_source("a.frag", "#line 4 5 // why\n").text, std::string(16, ' ') + "\n");
-  EXPECT_EQ(prepare_source("a.frag", "#line\t12").text, std::string(8, ' '));
-}
-
 TEST(PrepareSource, ValidUtf8InCommentsIsFineInvalidIsAWarning) {
   EXPECT_TRUE(prepare_source("a.frag", "// caf\xC3\xA9 \xE2\x82\xAC\n").issues.empty());
   const PreparedSource p = prepare_source("a.frag", "x\n// \xC3\x28 bad\n");
