@@ -195,14 +195,22 @@ std::optional<Mutant> misspell_main(const std::string& t, const std::string& sta
   return Mutant{t.substr(0, m) + "void mian" + t.substr(m + 9), stage};
 }
 
-// main's first line twice: a redeclaration, or a harmless repeated statement.
-std::optional<Mutant> repeat_first_line(const std::string& t, const std::string& stage) {
+// The first float declared (in main if it has one) becomes an int: GLSL
+// converts no float to an int implicitly.
+std::optional<Mutant> float_to_int(const std::string& t, const std::string& stage) {
+  static const std::regex declaration("\\bfloat [A-Za-z_]");
   const std::size_t body = main_body(t);
-  const std::size_t start = body == std::string::npos ? body : t.find('\n', body);
-  const std::size_t end = start == std::string::npos ? start : t.find('\n', start + 1);
-  if (end == std::string::npos) return std::nullopt;
-  const std::string line = t.substr(start, end - start);
-  return Mutant{t.substr(0, end) + line + t.substr(end), stage};
+  std::smatch m;
+  std::size_t at = std::string::npos;
+  if (body != std::string::npos) {
+    const std::string rest = t.substr(body);
+    if (std::regex_search(rest, m, declaration)) at = body + static_cast<std::size_t>(m.position());
+  }
+  if (at == std::string::npos && std::regex_search(t, m, declaration)) {
+    at = static_cast<std::size_t>(m.position());
+  }
+  if (at == std::string::npos) return std::nullopt;
+  return Mutant{t.substr(0, at) + "int" + t.substr(at + 5), stage};
 }
 
 // The same source given as another stage, as a misnamed file is.
@@ -215,9 +223,9 @@ std::optional<Mutant> other_stage(const std::string& t, const std::string& stage
 
 const std::vector<std::pair<std::string, Mutation>>& mutations() {
   static const std::vector<std::pair<std::string, Mutation>> all = {
-      {"nosemi", drop_semicolon},  {"typo", misspell_name},       {"vec2", narrow_type},
-      {"noversion", drop_version}, {"older", older_version},      {"nobrace", drop_last_brace},
-      {"mian", misspell_main},     {"repeat", repeat_first_line}, {"stage", other_stage},
+      {"nosemi", drop_semicolon},  {"typo", misspell_name},  {"vec2", narrow_type},
+      {"noversion", drop_version}, {"older", older_version}, {"nobrace", drop_last_brace},
+      {"mian", misspell_main},     {"int", float_to_int},    {"stage", other_stage},
   };
   return all;
 }
@@ -311,20 +319,41 @@ Verdict glslang_linked_verdict(const std::string& validator, const Case& c) {
   return v;
 }
 
+// Whether glslangValidator knows the stage from the file's name.
+bool glslang_names_stage(const fs::path& file) {
+  const std::string ext = file.extension().string();
+  return ext != ".vs" && ext != ".fs" && ext != ".gs";
+}
+
 // What `glslangValidator -l -d` says of every case. Starting it once per file
-// costs up to 0.3 s (it parses its built-ins afresh), so the files of a stage
-// are first compiled in one run without -l, where each file's messages follow
-// a line naming it; only the files that compile are then linked one by one.
+// costs up to 0.3 s (it parses its built-ins for every stage of a version
+// afresh), so the files are first compiled in a few runs without -l, where
+// each file's messages follow a line naming it; only the files that compile
+// are then linked one by one. Files named for their stage go in two runs
+// (the older and the newer versions), the others in one run per stage.
 std::vector<Verdict> glslang_verdicts(const std::string& validator,
                                       const std::vector<Case>& cases) {
   std::vector<Verdict> out(cases.size());
+  std::vector<std::size_t> named_stage;
   std::map<std::string, std::vector<std::size_t>> by_stage;
-  for (std::size_t i = 0; i < cases.size(); ++i) by_stage[cases[i].stage].push_back(i);
-  const std::vector<std::pair<std::string, std::vector<std::size_t>>> stages(by_stage.begin(),
-                                                                             by_stage.end());
-  on_two_threads(stages.size(), [&](std::size_t s) {
-    const auto& [stage, indices] = stages[s];
-    std::string command = quoted(validator) + " -d -S " + stage;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (glslang_names_stage(cases[i].file)) {
+      named_stage.push_back(i);
+    } else {
+      by_stage[cases[i].stage].push_back(i);
+    }
+  }
+  // Sorted by path, which starts with the version's folder.
+  std::sort(named_stage.begin(), named_stage.end(), [&](std::size_t a, std::size_t b) {
+    return cases[a].file.parent_path().filename() < cases[b].file.parent_path().filename();
+  });
+  const auto middle = named_stage.begin() + static_cast<long>(named_stage.size() / 2);
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> runs = {
+      {"", {named_stage.begin(), middle}}, {"", {middle, named_stage.end()}}};
+  runs.insert(runs.end(), by_stage.begin(), by_stage.end());
+  on_two_threads(runs.size(), [&](std::size_t s) {
+    const auto& [stage, indices] = runs[s];
+    std::string command = quoted(validator) + " -d" + (stage.empty() ? "" : " -S " + stage);
     std::map<std::string, std::size_t> named;
     for (std::size_t i : indices) {
       command += " " + quoted(cases[i].file.string());
@@ -358,7 +387,8 @@ std::vector<Verdict> shadergrade_verdicts(const std::vector<Case>& cases, std::s
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < cases.size(); ++i) index[cases[i].file.string()] = i;
   static const std::regex message("^(.*):([0-9]+): (error|warning|note): (.*)$");
-  constexpr std::size_t kBatch = 250;
+  // One process: each one parses glslang's built-ins of every version anew.
+  constexpr std::size_t kBatch = 2000;
   for (std::size_t first = 0; first < cases.size(); first += kBatch) {
     std::string args = "validate";
     for (std::size_t i = first; i < std::min(cases.size(), first + kBatch); ++i) {
