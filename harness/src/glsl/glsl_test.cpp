@@ -783,15 +783,46 @@ TEST(Robustness, OneMegabyteSourceCompiles) {
   EXPECT_LT(seconds, 30.0);
 }
 
-TEST(Robustness, DeeplyNestedMegabyteExpressionDoesNotCrash) {
-  // glslang recurses per nesting level; this overflows a default 8 MB stack.
+TEST(Robustness, DeeplyNestedMegabyteExpressionIsRefusedWithoutACrash) {
+  // glslang recurses per nesting level (this overflows a default 8 MB stack,
+  // hence its thread with a larger one), and so does the GL driver's
+  // compiler after it: past kMaxSyntaxDepth it is an error before the driver.
   std::string f =
       "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
       "void main() {\n  float a = uGamma;\n  float x = a";
   while (f.size() < (1u << 20)) f += "+a";
   f += ";\n  fragColor = vec4(x);\n}\n";
   const ValidationResult r = validate(phong_vert(), f);
+  EXPECT_FALSE(r.ok());
+  const Diagnostic d = the_one(r.diagnostics, "levels deep");
+  EXPECT_EQ(d.line, 6);
+  EXPECT_NE(d.message.find("accepts at most 1000"), std::string::npos) << d.message;
+}
+
+TEST(Robustness, AnExpressionJustUnderTheDepthLimitCompiles) {
+  std::string f =
+      "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
+      "void main() {\n  float a = uGamma;\n  float x = a";
+  for (int i = 0; i < 900; ++i) f += "+a";
+  f += ";\n  fragColor = vec4(x);\n}\n";
+  const ValidationResult r = validate(phong_vert(), f);
   EXPECT_TRUE(r.ok()) << r.diagnostics.to_string().substr(0, 2000);
+}
+
+TEST(Robustness, ALoopThatCannotEndIsAWarning) {
+  const std::string f =
+      "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
+      "void main() {\n  float k = 0.0;\n  for (;;) { k += uGamma; }\n  fragColor = vec4(k);\n}\n";
+  const ValidationResult r = validate(phong_vert(), f);
+  EXPECT_EQ(the_one(r.diagnostics, "this loop can never end").line, 6);
+  // With a way out it is an ordinary loop.
+  const std::string ok =
+      "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
+      "void main() {\n  float k = 0.0;\n  while (true) { k += uGamma; if (k > 4.0) break; }\n"
+      "  fragColor = vec4(k);\n}\n";
+  const ValidationResult fine = validate(phong_vert(), ok);
+  EXPECT_EQ(fine.diagnostics.to_string().find("never end"), std::string::npos)
+      << fine.diagnostics.to_string();
 }
 
 TEST(Robustness, TooLargeFileIsRefused) {
@@ -842,6 +873,84 @@ TEST(ValidateStage, EmptyAndOptions) {
   const std::string f = replace(phong_frag(), "#version 330 core", "#version 330 compatibility");
   EXPECT_TRUE(validate_stage(frag(f), lenient).empty());
   EXPECT_TRUE(validate_stage(frag(f)).has_errors());
+}
+
+TEST(ValidateStage, LinksTheStageAloneSoAMissingMainIsAnError) {
+  const std::string f = replace(phong_frag(), "void main()", "void shade()");
+  const Diagnostics d = validate_stage(frag(f));
+  EXPECT_EQ(the_one(d, "Missing entry point").line, 0) << d.to_string();
+  EXPECT_EQ(the_one(d, "Missing entry point").file, kFragPath);
+}
+
+ValidationOptions any_version() {
+  ValidationOptions o;
+  o.required_version = 0;
+  return o;
+}
+
+TEST(ValidateStage, AnyVersionTakesTheFilesOwnAndDefaultsTo110) {
+  EXPECT_TRUE(validate_stage(vert("#version 120\nattribute vec3 p;\n"
+                                  "void main() { gl_Position = vec4(p, 1.0); }\n"),
+                             any_version())
+                  .empty());
+  // Without #version: 1.10, where `in` is no storage qualifier yet.
+  const Diagnostics d = validate_stage(
+      vert("in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n"), any_version());
+  EXPECT_TRUE(d.has_errors());
+  EXPECT_EQ(d.items()[0].line, 1) << d.to_string();
+  EXPECT_TRUE(
+      validate_stage(frag("void main() { gl_FragColor = vec4(1.0); }\n"), any_version()).empty());
+  EXPECT_TRUE(validate_stage(frag("#version 300 es\nprecision mediump float;\nout vec4 c;\n"
+                                  "void main() { c = vec4(1.0); }\n"),
+                             any_version())
+                  .empty());
+  EXPECT_TRUE(validate_stage(frag("#version 300\nvoid main() {}\n"), any_version()).has_errors());
+  // The graded rules still apply when a version is required.
+  EXPECT_TRUE(validate_stage(frag("#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n"))
+                  .has_errors());
+}
+
+TEST(ValidateStage, EveryStage) {
+  const ShaderSource geom{ShaderStage::geometry, "a.geom",
+                          "#version 150\nlayout(points) in;\n"
+                          "layout(points, max_vertices = 1) out;\nvoid main() { EmitVertex(); }\n"};
+  EXPECT_TRUE(validate_stage(geom, any_version()).empty())
+      << validate_stage(geom, any_version()).to_string();
+  const ShaderSource comp{ShaderStage::compute, "a.comp",
+                          "#version 430\nlayout(local_size_x = 8) in;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(comp, any_version()).empty());
+  const ShaderSource tesc{ShaderStage::tess_control, "a.tesc",
+                          "#version 400\nlayout(vertices = 3) out;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(tesc, any_version()).empty());
+  const ShaderSource tese{ShaderStage::tess_evaluation, "a.tese",
+                          "#version 400\nlayout(triangles) in;\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(tese, any_version()).empty());
+  // A geometry shader's layouts are checked when it is linked.
+  const ShaderSource bare{ShaderStage::geometry, "b.geom", "#version 150\nvoid main() {}\n"};
+  EXPECT_EQ(validate_stage(bare, any_version()).items().at(0).line, 0);
+  // Compute shaders came with 4.30.
+  const ShaderSource old_comp{ShaderStage::compute, "c.comp", "#version 420\nvoid main() {}\n"};
+  EXPECT_TRUE(validate_stage(old_comp, any_version()).has_errors());
+}
+
+TEST(StageFromPath, ExtensionsAndCompoundGlsl) {
+  EXPECT_EQ(stage_from_path("a/b.vert"), ShaderStage::vertex);
+  EXPECT_EQ(stage_from_path("b.vs"), ShaderStage::vertex);
+  EXPECT_EQ(stage_from_path("b.frag"), ShaderStage::fragment);
+  EXPECT_EQ(stage_from_path("b.fs"), ShaderStage::fragment);
+  EXPECT_EQ(stage_from_path("b.geom"), ShaderStage::geometry);
+  EXPECT_EQ(stage_from_path("b.gs"), ShaderStage::geometry);
+  EXPECT_EQ(stage_from_path("b.tesc"), ShaderStage::tess_control);
+  EXPECT_EQ(stage_from_path("b.tese"), ShaderStage::tess_evaluation);
+  EXPECT_EQ(stage_from_path("b.comp"), ShaderStage::compute);
+  EXPECT_EQ(stage_from_path("dir.frag/blur.comp.glsl"), ShaderStage::compute);
+  EXPECT_EQ(stage_from_path("b.glsl"), std::nullopt);
+  EXPECT_EQ(stage_from_path("b.txt"), std::nullopt);
+  EXPECT_EQ(stage_from_path("vert"), std::nullopt);
+  EXPECT_EQ(stage_from_path(".vert"), std::nullopt);
+  EXPECT_EQ(stage_from_path("dir.vert/b"), std::nullopt);
+  EXPECT_EQ(stage_from_short_name("tese"), ShaderStage::tess_evaluation);
+  EXPECT_EQ(stage_from_short_name("fragment"), std::nullopt);
 }
 
 }  // namespace
