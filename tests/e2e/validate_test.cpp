@@ -135,19 +135,22 @@ std::optional<Mutant> misspell_name(const std::string& t, const std::string& sta
   return std::nullopt;
 }
 
+// Where `pattern` first matches in main's body, else anywhere; npos if nowhere.
+std::size_t first_match(const std::string& t, const std::regex& pattern) {
+  const std::size_t body = main_body(t);
+  std::smatch m;
+  if (body != std::string::npos) {
+    const std::string rest = t.substr(body);
+    if (std::regex_search(rest, m, pattern)) return body + static_cast<std::size_t>(m.position());
+  }
+  if (std::regex_search(t, m, pattern)) return static_cast<std::size_t>(m.position());
+  return std::string::npos;
+}
+
 // The first vec3/vec4 declared (in main if it has one) becomes a vec2.
 std::optional<Mutant> narrow_type(const std::string& t, const std::string& stage) {
   static const std::regex declaration("\\bvec[34] [A-Za-z_]");
-  const std::size_t body = main_body(t);
-  std::smatch m;
-  std::size_t at = std::string::npos;
-  if (body != std::string::npos) {
-    const std::string rest = t.substr(body);
-    if (std::regex_search(rest, m, declaration)) at = body + static_cast<std::size_t>(m.position());
-  }
-  if (at == std::string::npos && std::regex_search(t, m, declaration)) {
-    at = static_cast<std::size_t>(m.position());
-  }
+  const std::size_t at = first_match(t, declaration);
   if (at == std::string::npos) return std::nullopt;
   std::string out = t;
   out[at + 3] = '2';
@@ -199,16 +202,7 @@ std::optional<Mutant> misspell_main(const std::string& t, const std::string& sta
 // converts no float to an int implicitly.
 std::optional<Mutant> float_to_int(const std::string& t, const std::string& stage) {
   static const std::regex declaration("\\bfloat [A-Za-z_]");
-  const std::size_t body = main_body(t);
-  std::smatch m;
-  std::size_t at = std::string::npos;
-  if (body != std::string::npos) {
-    const std::string rest = t.substr(body);
-    if (std::regex_search(rest, m, declaration)) at = body + static_cast<std::size_t>(m.position());
-  }
-  if (at == std::string::npos && std::regex_search(t, m, declaration)) {
-    at = static_cast<std::size_t>(m.position());
-  }
+  const std::size_t at = first_match(t, declaration);
   if (at == std::string::npos) return std::nullopt;
   return Mutant{t.substr(0, at) + "int" + t.substr(at + 5), stage};
 }
