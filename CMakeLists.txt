@@ -19,6 +19,33 @@ else()
 endif()
 option(SHADERGRADE_BUILD_TESTS "Build the tests" ${shadergrade_full_repository})
 option(SHADERGRADE_BUILD_BENCHMARKS "Build the benchmark programs" ${shadergrade_full_repository})
+# Sanitizer builds (clang; `make sanitize` and `make fuzz`). Only the
+# project's own code is instrumented: the Debian libraries are not, which
+# AddressSanitizer and UndefinedBehaviorSanitizer tolerate.
+option(SHADERGRADE_SANITIZE "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADERGRADE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies SHADERGRADE_SANITIZE)"
+       OFF)
+if(SHADERGRADE_FUZZ)
+  set(SHADERGRADE_SANITIZE ON CACHE BOOL "" FORCE)
+endif()
+if(SHADERGRADE_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SHADERGRADE_SANITIZE and SHADERGRADE_FUZZ need clang (CXX=clang++)")
+  endif()
+  # UB stops the program, so a test or a fuzzer fails on it instead of
+  # printing a line nobody reads. The vptr check is off: it needs the RTTI of
+  # every polymorphic class whose members are called, and Debian builds
+  # glslang without RTTI (libglslang.a has no typeinfo for its AST classes).
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                 -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_compile_options(${sanitizers})
+  add_link_options(-fsanitize=address,undefined)
+  if(SHADERGRADE_FUZZ)
+    # Coverage for the fuzzers in every library they reach; the unit tests of
+    # the same build run with it too (the ASan runtime has the hooks).
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them).
 find_package(PkgConfig REQUIRED)
@@ -48,6 +75,12 @@ add_subdirectory(harness)
 
 if(SHADERGRADE_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
+endif()
+# The fuzz targets: libFuzzer programs with SHADERGRADE_FUZZ, and in every
+# test build replay programs that run their corpus and regression inputs.
+if((SHADERGRADE_FUZZ OR SHADERGRADE_BUILD_TESTS) AND
+   EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SHADERGRADE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
