@@ -6,7 +6,9 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -71,7 +73,9 @@ class TableReader {
     if (!n) return missing(key, required, "a number");
     auto v = n->value<double>();
     if (!v) return wrong_type(*n, key, "a number");
-    if (*v < min || *v > max) {
+    // Written so that NaN (valid TOML) fails it too: it compares false with
+    // both bounds, and converting it to an integer below is undefined.
+    if (!(*v >= min && *v <= max)) {
       std::ostringstream s;
       s.precision(12);  // whole bounds such as a seed's 4294967295 in full
       s << "'" << key << "' in " << context_ << " is " << *v << "; it must lie between " << min
@@ -96,6 +100,11 @@ class TableReader {
     for (int i = 0; i < 3; ++i) {
       auto c = (*a)[static_cast<std::size_t>(i)].value<double>();
       if (!c) return wrong_type(*n, key, "an array of 3 numbers such as [1, 0, 0]");
+      // nan, inf and values beyond a float's range would reach the renderer
+      // as NaN or infinity (and the conversion of the latter is undefined).
+      if (!(std::abs(*c) <= std::numeric_limits<float>::max())) {
+        return wrong_type(*n, key, "an array of 3 finite numbers such as [1, 0, 0]");
+      }
       v[i] = static_cast<float>(*c);
     }
     out = v;

@@ -85,6 +85,32 @@ TEST(Spec, WrongTypesAndRangesAreReported) {
   EXPECT_TRUE(has_message(sheet.diagnostics(), 17, "'resolution'"));
 }
 
+// NaN and infinity are valid TOML; neither is a value any key may take.
+TEST(Spec, NanAndInfinityAreRejected) {
+  std::string text = kMinimal;
+  text.replace(text.find("max_error_share = 0.002"), 23,
+               "max_error_share = nan\nmask_radius = nan");
+  text.replace(text.find("kd = [1, 0, 0]"), 14, "kd = [1, inf, 0]");
+  text.replace(text.find("shininess = 64"), 14, "shininess = -nan");
+  auto sheet = parse(text);
+  ASSERT_FALSE(sheet.ok());
+  const Diagnostics& d = sheet.diagnostics();
+  EXPECT_TRUE(has_message(d, 12, "'max_error_share' in [tolerance] is nan")) << d.to_string();
+  EXPECT_TRUE(has_message(d, 13, "'mask_radius' in [tolerance] is nan")) << d.to_string();
+  EXPECT_TRUE(has_message(d, 17, "'kd' in scene 'ball' material must be an array of 3 finite"))
+      << d.to_string();
+  EXPECT_TRUE(has_message(d, 17, "'shininess' in scene 'ball' material is")) << d.to_string();
+}
+
+TEST(Spec, AVectorBeyondTheRangeOfAFloatIsRejected) {
+  std::string text = kMinimal;
+  text.replace(text.find("kd = [1, 0, 0]"), 14, "kd = [1e39, 0, 0]");
+  auto sheet = parse(text);
+  ASSERT_FALSE(sheet.ok());
+  EXPECT_TRUE(has_message(sheet.diagnostics(), 16, "must be an array of 3 finite numbers"))
+      << sheet.diagnostics().to_string();
+}
+
 TEST(Spec, UndefinedSceneGetsASuggestion) {
   std::string text = kMinimal;
   text.replace(text.find("[\"ball\"]"), 8, "[\"bal\"]");
