@@ -287,6 +287,19 @@ TEST_F(ImageFiles, TruncatedPngIsADiagnosticNotACrash) {
       << r.diagnostics().to_string();
 }
 
+// 68 bytes whose header promises 16384 x 16384 16-bit pixels (the
+// fuzzer's regression case): refused before 4.5 GiB are claimed for them.
+TEST(Png, AHugeHeaderIsRefusedBeforeAnyAllocation) {
+  const fs::path file =
+      fs::path(SHADERGRADE_SOURCE_DIR) / "tests/fuzz/regressions/image/huge-header-16384x16384.png";
+  ASSERT_TRUE(fs::exists(file));
+  auto r = read_image(file);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.diagnostics().to_string().find("image too large to load: 16384 x 16384 pixels"),
+            std::string::npos)
+      << r.diagnostics().to_string();
+}
+
 TEST_F(ImageFiles, OtherFormatsStillRead) {
   const fs::path file = dir_ / "other.tga";
   ASSERT_TRUE(write_image(quantized_pattern(5, 3, 255), file).empty());

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -20,6 +21,10 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr png_uint_32 kMaxSide = 16384;  // larger than any texture a course uses
+// Both sides at kMaxSide would be 3 GiB of floats, claimed by a header of a
+// few bytes before any pixel is decoded. As many pixels as the largest scene
+// a sheet may render (8192 x 8192) is the limit instead.
+constexpr std::uint64_t kMaxPixels = std::uint64_t{8192} * 8192;
 
 struct ErrorSink {
   char message[256] = "unknown error";
@@ -113,10 +118,16 @@ Result<Image> read(const fs::path& path) {
     png_destroy_read_struct(&png, &info, nullptr);
     return single_error(name, 0, "cannot decode image: unexpected pixel layout");
   }
+  if (std::uint64_t{width} * height > kMaxPixels) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return single_error(name, 0,
+                        "image too large to load: " + std::to_string(width) + " x " +
+                            std::to_string(height) + " pixels, more than " +
+                            std::to_string(kMaxPixels) + " in all");
+  }
   try {
     rows.resize(row_bytes * height);
     row_pointers.resize(height);
-    image = Image(static_cast<int>(width), static_cast<int>(height));
   } catch (const std::bad_alloc&) {
     png_destroy_read_struct(&png, &info, nullptr);
     return single_error(name, 0, "image too large to load");
@@ -125,6 +136,14 @@ Result<Image> read(const fs::path& path) {
   png_read_image(png, row_pointers.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
+
+  // The floats only once the file has decoded: a header that promises more
+  // pixels than the file holds costs the rows alone.
+  try {
+    image = Image(static_cast<int>(width), static_cast<int>(height));
+  } catch (const std::bad_alloc&) {
+    return single_error(name, 0, "image too large to load");
+  }
 
   const std::size_t n = image.pixels.size();
   if (out_depth == 16) {
