@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 #include <sstream>
@@ -182,15 +183,21 @@ SceneSpec read_scene(const std::string& id, const toml::table& t, const fs::path
   }
   if (const toml::node* res = r.node("resolution")) {
     const toml::array* a = res->as_array();
-    auto w = a && a->size() == 2 ? (*a)[0].value<int64_t>() : std::nullopt;
-    auto h = a && a->size() == 2 ? (*a)[1].value<int64_t>() : std::nullopt;
-    if (!w || !h || *w < 8 || *h < 8 || *w > 8192 || *h > 8192) {
+    // Read as doubles and checked here: toml++'s value<int64_t>() converts a
+    // float such as 1e300 to an integer unchecked, which is undefined.
+    auto side = [&](std::size_t i) -> std::optional<int> {
+      auto v = a && a->size() == 2 ? (*a)[i].value<double>() : std::nullopt;
+      if (!v || !(*v >= 8 && *v <= 8192) || *v != std::floor(*v)) return std::nullopt;
+      return static_cast<int>(*v);
+    };
+    const std::optional<int> w = side(0), h = side(1);
+    if (!w || !h) {
       diagnostics.error(file, line_of(*res),
                         "'resolution' in " + context +
                             " must be [width, height] in pixels, each between 8 and 8192");
     } else {
-      s.width = static_cast<int>(*w);
-      s.height = static_cast<int>(*h);
+      s.width = *w;
+      s.height = *h;
     }
   }
   r.vec3("background", s.background);

@@ -111,6 +111,22 @@ TEST(Spec, AVectorBeyondTheRangeOfAFloatIsRejected) {
       << sheet.diagnostics().to_string();
 }
 
+TEST(Spec, AResolutionOfHugeOrFractionalFloatsIsRejected) {
+  for (const char* resolution : {"[1e300, 128]", "[256, -1e300]", "[256.5, 128]", "[nan, 128]"}) {
+    std::string text = kMinimal;
+    text.replace(text.find("[256, 128]"), 10, resolution);
+    auto sheet = parse(text);
+    ASSERT_FALSE(sheet.ok()) << resolution;
+    EXPECT_TRUE(has_message(sheet.diagnostics(), 17, "'resolution' in scene 'ball' must be"))
+        << resolution << ": " << sheet.diagnostics().to_string();
+  }
+  std::string text = kMinimal;
+  text.replace(text.find("[256, 128]"), 10, "[256.0, 128]");
+  auto sheet = parse(text);
+  ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
+  EXPECT_EQ(sheet->find_scene("ball")->width, 256);
+}
+
 TEST(Spec, UndefinedSceneGetsASuggestion) {
   std::string text = kMinimal;
   text.replace(text.find("[\"ball\"]"), 8, "[\"bal\"]");
