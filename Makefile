@@ -1,11 +1,26 @@
 # The two commands of the README:
 #   make check   install what is missing, build, and check student/sheet1
 #   make test    install what is missing, build, and run every test
+# and the sanitizer checks of CI (clang; one build folder serves both):
+#   make sanitize   the unit tests and the fuzz regressions under ASan and UBSan
+#   make fuzz       each fuzzer for FUZZ_SECONDS, FUZZ_JOBS of them at once
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 SHADERGRADE := $(BUILD)/bin/shadergrade
 
-.PHONY: all setup build check test bench clean
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS ?= $(JOBS)
+FUZZERS := spec archive glsl image
+# Every module with unit tests (calibrate has none).
+UNIT_TESTS := core submissions image compare mesh glsl render texture spec pipeline report batch
+# Leaks inside the uninstrumented libraries are theirs (tests/sanitize/lsan.supp);
+# UB aborts at the first report (-fno-sanitize-recover), with a stack.
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+.PHONY: all setup build check test bench clean sanitize fuzz
 
 all: build
 
@@ -29,6 +44,26 @@ test:
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 	@echo; echo "Calibration margins (full tables in $(BUILD)/calibration/):"
 	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*.txt
+
+$(SANITIZE_BUILD)/Makefile:
+	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSHADERGRADE_SANITIZE=ON -DSHADERGRADE_FUZZ=ON -DSHADERGRADE_BUILD_BENCHMARKS=OFF
+
+# The build runs the test binaries too (gtest_discover_tests lists their
+# tests), so it needs the sanitizer settings as well.
+sanitize:
+	@scripts/setup.sh --sanitize
+	$(MAKE) $(SANITIZE_BUILD)/Makefile
+	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS) \
+	  --target $(UNIT_TESTS:%=sg_%_tests) $(FUZZERS:%=%_replay)
+	$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) -L 'unit|fuzz-replay' \
+	  --output-on-failure -j $(JOBS)
+
+fuzz:
+	@scripts/setup.sh --sanitize
+	$(MAKE) $(SANITIZE_BUILD)/Makefile
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target $(FUZZERS:%=%_fuzz)
+	$(SANITIZER_ENV) tests/fuzz/run_fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS) $(FUZZ_JOBS) $(FUZZERS)
 
 bench: build
 	$(BUILD)/bin/check_bench

@@ -3,6 +3,7 @@
 # them are there already. Run as root or with sudo available.
 #   scripts/setup.sh          what building and checking needs
 #   scripts/setup.sh --test   also what the test suite needs
+#   scripts/setup.sh --sanitize  also what `make sanitize` and `make fuzz` need
 set -euo pipefail
 
 packages=(
@@ -27,8 +28,14 @@ test_packages=(
   chromium                # headless browser that loads report.html in the tests
   xvfb xdotool            # a virtual display and key presses for the viewer's test
 )
+sanitize_packages=(
+  clang                   # AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer
+  libclang-rt-14-dev      # their runtimes (clang only recommends them)
+)
 if [[ ${1:-} == --test ]]; then
   packages+=("${test_packages[@]}")
+elif [[ ${1:-} == --sanitize ]]; then
+  packages+=("${sanitize_packages[@]}")
 fi
 
 missing=()
