@@ -70,4 +70,4 @@ bench: build
 	$(BUILD)/bin/flip_bench
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) out
