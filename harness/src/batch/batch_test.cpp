@@ -139,14 +139,10 @@ TEST(Isolation, ResourceLimitsEndARunaway) {
 // A grading child that dies is a crash with its signal; one that runs out
 // of CPU time a timeout; one that exits is left to its grades file.
 TEST(AbnormalEnd, ADyingChildIsACrashNamingItsSignal) {
-  const ChildOutcome segv = run_forked(
-      [] {
-        std::fprintf(stderr, "compiling...\n");
-        std::fflush(stderr);
-        std::raise(SIGSEGV);
-        return 0;
-      },
-      {});
+  // A shell that kills itself: a forked body would have its SIGSEGV caught
+  // by AddressSanitizer's handler in a sanitizer build, and end by exit(1).
+  const ChildOutcome segv =
+      run_child({"/bin/sh", "-c", "echo compiling...; kill -SEGV $$"}, ChildLimits{});
   ASSERT_EQ(segv.signal, SIGSEGV);
   auto crash = abnormal_end(segv, "phong", 10, 5, 1u << 30);
   ASSERT_TRUE(crash.has_value());
