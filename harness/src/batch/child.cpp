@@ -183,17 +183,14 @@ ChildOutcome not_started(const char* what) {
   return outcome;
 }
 
-}  // namespace
-
-ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& limits) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-
+// The part run_child and run_forked share: the pipe, the set-up, the fork,
+// and in the parent the wait and the clean-up. `in_child` runs in the child
+// after enter_child and must not return.
+template <class InChild>
+ChildOutcome run_in_child(const ChildLimits& limits, bool for_exec, const InChild& in_child) {
   int pipe_fds[2];
-  if (argv.empty()) return not_started("nothing to run");
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) return not_started(std::strerror(errno));
-  const ChildSetup setup = prepare_child(limits, true);
+  const ChildSetup setup = prepare_child(limits, for_exec);
   const auto start = Clock::now();
   const pid_t pid = fork();
   if (pid < 0) {
@@ -203,7 +200,24 @@ ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& 
     return not_started(std::strerror(errno));
   }
   if (pid == 0) {
+    close(pipe_fds[0]);
     enter_child(limits, setup, pipe_fds[1]);
+    in_child(setup);
+  }
+  close(pipe_fds[1]);
+  ChildOutcome outcome = await_child(pid, pipe_fds[0], start, limits);
+  clean_up(setup);
+  return outcome;
+}
+
+}  // namespace
+
+ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& limits) {
+  if (argv.empty()) return not_started("nothing to run");
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  return run_in_child(limits, true, [&](const ChildSetup& setup) {
     if (setup.envp.empty()) {
       execv(args[0], args.data());
     } else {
@@ -212,30 +226,13 @@ ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& 
     static const char kMessage[] = "exec failed\n";
     (void)!write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
     _exit(127);
-  }
-  close(pipe_fds[1]);
-  ChildOutcome outcome = await_child(pid, pipe_fds[0], start, limits);
-  clean_up(setup);
-  return outcome;
+  });
 }
 
 ChildOutcome run_forked(const std::function<int()>& body, const ChildLimits& limits) {
-  int pipe_fds[2];
-  if (pipe2(pipe_fds, O_CLOEXEC) != 0) return not_started(std::strerror(errno));
   std::cout.flush();  // nothing buffered may be written twice
   std::fflush(nullptr);
-  const ChildSetup setup = prepare_child(limits, false);
-  const auto start = Clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(pipe_fds[0]);
-    close(pipe_fds[1]);
-    clean_up(setup);
-    return not_started(std::strerror(errno));
-  }
-  if (pid == 0) {
-    close(pipe_fds[0]);
-    enter_child(limits, setup, pipe_fds[1]);
+  return run_in_child(limits, false, [&](const ChildSetup& setup) {
     // The caller is single-threaded (see the header), so the child may.
     if (!setup.work_dir.empty()) setenv("TMPDIR", setup.work_dir.c_str(), 1);
     int code = 70;  // EX_SOFTWARE: the body threw
@@ -250,11 +247,7 @@ ChildOutcome run_forked(const std::function<int()>& body, const ChildLimits& lim
     std::fflush(nullptr);
     // Not exit(): the parent's static objects are the parent's to destroy.
     _exit(code);
-  }
-  close(pipe_fds[1]);
-  ChildOutcome outcome = await_child(pid, pipe_fds[0], start, limits);
-  clean_up(setup);
-  return outcome;
+  });
 }
 
 IsolationSupport isolation_support() {
