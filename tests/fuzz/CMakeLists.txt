@@ -37,5 +37,5 @@ endfunction()
 
 sg_fuzz_target(spec LIBS sg_spec)
 sg_fuzz_target(archive LIBS sg_submissions)
-sg_fuzz_target(glsl LIBS sg_glsl)
+sg_fuzz_target(glsl LIBS sg_glsl sg_spec)
 sg_fuzz_target(image LIBS sg_image)

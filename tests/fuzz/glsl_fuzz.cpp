@@ -6,6 +6,8 @@
 // stage is the reference phong shader, so that linking and the interface
 // check see a realistic partner.
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +16,7 @@
 
 #include "glsl/source_text.hpp"
 #include "shadergrade/glsl.hpp"
+#include "shadergrade/spec.hpp"
 
 namespace {
 
@@ -24,27 +27,14 @@ std::string read_reference(const char* name) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Sheet 1's contract (exercises/sheet1/sheet.toml), written out so that
-// this target needs no spec parser.
+// Sheet 1's contract, from its sheet: the interface a real check uses.
 sg::ShaderInterface sheet1_contract() {
-  sg::ShaderInterface c;
-  c.attributes = {{"aPosition", "vec3", 0}, {"aNormal", "vec3", 1}, {"aTexCoord", "vec2", 2}};
-  c.outputs = {{"fragColor", "vec4", 0}};
-  c.uniforms = {{"uModel", "mat4", -1},
-                {"uView", "mat4", -1},
-                {"uProjection", "mat4", -1},
-                {"uNormalMatrix", "mat3", -1},
-                {"uCameraPos", "vec3", -1},
-                {"uLightPos", "vec3", -1},
-                {"uLightColor", "vec3", -1},
-                {"uAmbient", "vec3", -1},
-                {"uKd", "vec3", -1},
-                {"uKs", "vec3", -1},
-                {"uShininess", "float", -1},
-                {"uNormalMap", "sampler2D", -1},
-                {"uAlbedoMap", "sampler2D", -1},
-                {"uGamma", "float", -1}};
-  return c;
+  auto sheet = sg::load_sheet(std::filesystem::path(SHADERGRADE_SOURCE_DIR) / "exercises/sheet1");
+  if (!sheet) {
+    std::fprintf(stderr, "%s", sheet.diagnostics().to_string().c_str());
+    std::abort();
+  }
+  return sheet->interface;
 }
 
 }  // namespace
