@@ -51,6 +51,13 @@ struct LeanMoments {
 };
 LeanMoments unpack_lean(const LeanTextures& lean, int level, int x, int y);
 
+// The mip chain of a normal map that Toksvig's filtering reads: level 0 the
+// decoded normals renormalised to unit length, each coarser level the box
+// average of the level below (not renormalised, so the normals shorten
+// where they spread), all encoded as n * 0.5 + 0.5 and rounded to `bits`.
+// Sizes as in make_lean_textures.
+std::vector<Image> averaged_normal_chain(const Image& normal_map, int bits = 16);
+
 // The sizes of the mip chain below width x height, OpenGL's rule, level 0 first.
 std::vector<std::pair<int, int>> mip_sizes(int width, int height);
 

@@ -85,6 +85,26 @@ struct SceneSpec {
   std::string canonical() const;
 };
 
+// How the harness makes the textures it derives from a scene's normal map.
+// The defaults are the contract of each sheet ([textures] in its spec); a
+// known mistake may name others, to show what an asset made wrongly looks
+// like.
+struct TextureSettings {
+  // uNormalMap: 8 (Sheet 1: the normal map as a PNG stores it, mip levels
+  // averaged by the backend) or 16 (unit normals, their averages down the mip
+  // chain, each level rounded to 16 bits: what Toksvig's filtering needs).
+  int normal_map_bits = 8;
+  // Bind LEAN textures made from the normal map: uLeanFirst (unit 2),
+  // uLeanSecond (unit 3) and uLeanScale, see lean.hpp.
+  bool lean = false;
+  int lean_bits = 16;                 // each LEAN level rounded to this (8 or 16)
+  bool lean_srgb = false;             // LEAN textures uploaded as sRGB (8 bits)
+  bool lean_average_normals = false;  // LEAN chain from averaged normals, not moments
+
+  std::string canonical() const;
+  bool operator==(const TextureSettings& other) const { return canonical() == other.canonical(); }
+};
+
 struct TaskSpec {
   std::string id;
   std::string title;
@@ -117,6 +137,7 @@ struct SheetSpec {
   // The GLSL version and profile every task's shaders must declare; the
   // grader and `shadergrade validate --sheet` both check them from here.
   ValidationOptions validation;
+  TextureSettings textures;
   std::vector<TaskSpec> tasks;
   std::vector<SceneSpec> scenes;
 
@@ -157,12 +178,19 @@ struct MistakeSpec {
   std::string hint_de;
   std::filesystem::path dir;  // holds <task>.vert and <task>.frag (the task's file names)
   int line = 0;
+  // Set for a mistake in the making of the textures rather than in the
+  // shaders (`textures = { ... }` in the catalogue): these settings replace
+  // the sheet's, and `dir` usually names the reference solution
+  // (`shaders = "..."`, relative to the catalogue's folder).
+  std::optional<TextureSettings> textures;
 };
 
 // Reads a mistakes catalogue (reference/<sheet>/mistakes/mistakes.toml); each
-// entry's shaders live in <catalogue folder>/<task>/<id>/, where a student
-// kit has none (its baked images stand in).
-Result<std::vector<MistakeSpec>> load_mistakes(const std::filesystem::path& file);
+// entry's shaders live in <catalogue folder>/<task>/<id>/ (or its `shaders`
+// folder), where a student kit has none (its baked images stand in). An
+// entry's `textures` table overrides `sheet_textures`, the sheet's own.
+Result<std::vector<MistakeSpec>> load_mistakes(const std::filesystem::path& file,
+                                               const TextureSettings& sheet_textures = {});
 
 // A correct solution written differently from the reference (another space,
 // another formula): it must get full marks on every scene and renderer.

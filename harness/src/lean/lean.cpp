@@ -146,6 +146,26 @@ LeanTextures make_lean_textures(const Image& normal_map, const LeanOptions& opti
   return lean;
 }
 
+std::vector<Image> averaged_normal_chain(const Image& normal_map, int bits) {
+  std::vector<Image> chain;
+  if (normal_map.empty()) return chain;
+  // Encoding is affine, so averaging encoded unit normals averages the normals.
+  Image level(normal_map.width, normal_map.height);
+  for (int y = 0; y < level.height; ++y)
+    for (int x = 0; x < level.width; ++x) {
+      float n[3];
+      decode_normal(normal_map.pixel(x, y), n);
+      float* q = level.pixel(x, y);
+      for (int c = 0; c < 3; ++c) q[c] = n[c] * 0.5f + 0.5f;
+    }
+  const auto sizes = mip_sizes(level.width, level.height);
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    if (i > 0) level = box_down(level, sizes[i].first, sizes[i].second);
+    chain.push_back(rounded(level, bits));
+  }
+  return chain;
+}
+
 LeanMoments unpack_lean(const LeanTextures& lean, int level, int x, int y) {
   const float s = lean.scale;
   const float* f = lean.first[static_cast<std::size_t>(level)].pixel(x, y);

@@ -8,6 +8,7 @@
 
 #include "shadergrade/files.hpp"
 #include "shadergrade/spec.hpp"
+#include "spec/spec_reader.hpp"
 
 namespace sg {
 
@@ -93,15 +94,18 @@ Result<std::vector<Entry>> read_entries(const fs::path& file, const std::string&
 
 }  // namespace
 
-Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file) {
+Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
+                                               const TextureSettings& sheet_textures) {
   // A student kit ships the catalogue and the mistakes' baked images but not
   // their shaders (each is nearly a solution), so the folders may be absent.
   toml::table root;
-  auto entries =
-      read_entries(file, "mistake", {"task", "id", "title", "hint", "hint_de"}, {"hint"},
-                   /*require_shaders=*/false, root);
+  auto entries = read_entries(file, "mistake",
+                              {"task", "id", "title", "hint", "hint_de", "shaders", "textures"},
+                              {"hint"}, /*require_shaders=*/false, root);
   if (!entries) return entries.diagnostics();
   std::vector<MistakeSpec> out;
+  Diagnostics diagnostics;
+  const std::string shown = file.generic_string();
   for (const Entry& e : *entries) {
     MistakeSpec m;
     m.task = e.task;
@@ -111,8 +115,24 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file) {
     m.hint_de = (*e.table)["hint_de"].value_or(std::string());
     m.dir = e.dir;
     m.line = e.line;
+    if (auto shaders = (*e.table)["shaders"].value<std::string>()) {
+      m.dir = (file.parent_path() / *shaders).lexically_normal();
+      if (m.dir.filename().empty()) m.dir = m.dir.parent_path();  // "a/b/" from "a/b/c/.."
+    }
+    if (const toml::node* textures = e.table->get("textures")) {
+      if (const toml::table* t = textures->as_table()) {
+        TextureSettings settings = sheet_textures;
+        spec_detail::read_texture_settings(*t, "the textures of mistake '" + m.id + "'", shown,
+                                           diagnostics, settings);
+        m.textures = settings;
+      } else {
+        diagnostics.error(shown, spec_detail::line_of(*textures),
+                          "'textures' of mistake '" + m.id + "' must be a table");
+      }
+    }
     out.push_back(std::move(m));
   }
+  if (diagnostics.has_errors()) return diagnostics;
   return out;
 }
 

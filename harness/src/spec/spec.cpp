@@ -248,6 +248,13 @@ std::string TextureSpec::canonical() const {
   return s.str();
 }
 
+std::string TextureSettings::canonical() const {
+  std::ostringstream s;
+  s << "textures normal_bits=" << normal_map_bits << " lean=" << lean << " lean_bits=" << lean_bits
+    << " lean_srgb=" << lean_srgb << " lean_average_normals=" << lean_average_normals;
+  return s.str();
+}
+
 namespace {
 std::ostream& operator<<(std::ostream& s, const glm::vec3& v) {
   return s << '[' << v.x << ',' << v.y << ',' << v.z << ']';
@@ -324,6 +331,10 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
                         diagnostics);
     read_interface_list(r, "uniforms", false, sheet.interface.uniforms, display_path, diagnostics);
     read_interface_list(r, "outputs", true, sheet.interface.outputs, display_path, diagnostics);
+  }
+
+  if (const toml::table* textures = top.table("textures")) {
+    read_texture_settings(*textures, "[textures]", display_path, diagnostics, sheet.textures);
   }
 
   Tolerance defaults;
@@ -412,6 +423,34 @@ Result<SheetSpec> load(const fs::path& path, bool allow_grading) {
 }
 
 }  // namespace
+
+void read_texture_settings(const toml::table& t, const std::string& context,
+                           const std::string& file, Diagnostics& diagnostics,
+                           TextureSettings& out) {
+  TableReader r(t, context, file, diagnostics);
+  auto bits = [&](const char* key, int& value) {
+    const toml::node* n = r.node(key);
+    if (!n) return;
+    int read = value;
+    r.number(key, read, 8, 16);
+    if (read != 8 && read != 16) {
+      diagnostics.error(file, line_of(*n),
+                        "'" + std::string(key) + "' in " + context + " must be 8 or 16, not " +
+                            std::to_string(read));
+    } else {
+      value = read;
+    }
+  };
+  bits("normal_map_bits", out.normal_map_bits);
+  r.boolean("lean", out.lean);
+  bits("lean_bits", out.lean_bits);
+  r.boolean("lean_srgb", out.lean_srgb);
+  r.boolean("lean_average_normals", out.lean_average_normals);
+  if (out.lean_srgb && out.lean_bits != 8) {
+    diagnostics.error(file, r.line(),
+                      context + ": sRGB textures have 8 bits; set lean_bits = 8 with lean_srgb");
+  }
+}
 
 fs::path sheet_file_of(const fs::path& path) {
   std::error_code ec;

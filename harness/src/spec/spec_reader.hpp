@@ -193,6 +193,11 @@ class TableReader {
 SceneSpec read_scene(const std::string& id, const toml::table& t, const std::filesystem::path& dir,
                      const std::string& file, Diagnostics& diagnostics);
 
+// Reads the keys of a [textures] table (of a sheet, or the `textures` of a
+// known mistake) over `out`: keys that are absent keep their value.
+void read_texture_settings(const toml::table& t, const std::string& context,
+                           const std::string& file, Diagnostics& diagnostics, TextureSettings& out);
+
 // The spec file that `path` names: a folder's sheet.toml, or `path` itself.
 std::filesystem::path sheet_file_of(const std::filesystem::path& path);
 
