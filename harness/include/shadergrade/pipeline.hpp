@@ -146,9 +146,11 @@ class Grader {
   // Grades one task.
   TaskResult run_task(const TaskSpec& task, const std::filesystem::path& student_dir);
 
-  // Renders a task's shaders on one scene. `display_dir` names the files in messages.
+  // Renders a task's shaders on one scene, with the sheet's textures or, for
+  // a known mistake in the making of the textures, with `textures`.
   Result<Image> render(const TaskSpec& task, const SceneSpec& scene,
-                       const std::filesystem::path& shader_dir);
+                       const std::filesystem::path& shader_dir,
+                       const std::optional<TextureSettings>& textures = std::nullopt);
 
   // The reference image for a task and scene.
   Result<ReferenceImage> reference(const TaskSpec& task, const SceneSpec& scene);
@@ -207,12 +209,16 @@ class Grader {
 
  private:
   struct PreparedScene;
+  struct DerivedTextures;
   struct Program;
   Result<Backend*> backend();
   Result<const PreparedScene*> prepare(const SceneSpec& scene);
+  // The textures made from a prepared scene's normal map with `settings`,
+  // made once per scene and settings.
+  const DerivedTextures& derived(const PreparedScene& scene, const TextureSettings& settings);
   Result<ProgramId> build(const TaskSpec& task, const std::filesystem::path& dir,
                           Diagnostics& diagnostics);
-  Result<Image> draw(ProgramId program, const SceneSpec& scene);
+  Result<Image> draw(ProgramId program, const SceneSpec& scene, const TextureSettings& textures);
   // Where an image of a task's solution (the reference, or a known mistake)
   // comes from, and how messages name it.
   struct Solution {
@@ -225,6 +231,7 @@ class Grader {
     // submission of a batch needs, but not the many mistakes' images, which
     // only failing scenes need and the cache returns quickly.
     bool memoize = true;
+    TextureSettings textures;  // the sheet's, or a known mistake's
   };
   Result<ReferenceImage> solution_image(const TaskSpec& task, const SceneSpec& scene,
                                         const Solution& solution);
@@ -233,7 +240,7 @@ class Grader {
   void set_activity(std::string what);
   void set_task(const std::string& task_id);
   std::string render_key(const TaskSpec& task, const SceneSpec& scene,
-                         const std::filesystem::path& shader_dir);
+                         const std::filesystem::path& shader_dir, const TextureSettings& textures);
 
   SheetSpec sheet_;
   GraderOptions options_;

@@ -88,7 +88,7 @@ void score_mistake(Grader& grader, const TaskSpec& task, const MistakeSpec& mist
   outcome.id = mistake.id;
   for (const SceneSpec* scene : grader.scenes_of(task)) {
     if (scene->hidden) continue;
-    auto image = grader.render(task, *scene, mistake.dir);
+    auto image = grader.render(task, *scene, mistake.dir, mistake.textures);
     auto reference = grader.reference(task, *scene);
     if (!image || !reference) {
       out.diagnostics.append(image.diagnostics());
@@ -276,11 +276,10 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
                 : std::string("-"))
         << "\n";
     const Tolerance suggested = t.suggested_tolerance();
-    const bool as_suggested =
-        std::abs(suggested.max_error_share - t.tolerance.max_error_share) <=
-            1e-9 + 0.01 * suggested.max_error_share &&
-        std::abs(suggested.max_mean_error - t.tolerance.max_mean_error) <=
-            1e-9 + 0.01 * suggested.max_mean_error;
+    const bool as_suggested = std::abs(suggested.max_error_share - t.tolerance.max_error_share) <=
+                                  1e-9 + 0.01 * suggested.max_error_share &&
+                              std::abs(suggested.max_mean_error - t.tolerance.max_mean_error) <=
+                                  1e-9 + 0.01 * suggested.max_mean_error;
     out << "  margin " << factor(t.margin()) << "; the rule puts the bounds at share "
         << fixed("%.2g%%", suggested.max_error_share * 100) << ", mean "
         << fixed("%.2g", suggested.max_mean_error) << " (centring factor "

@@ -44,7 +44,7 @@ int bake_mistakes(Grader& grader, nlohmann::json& manifest) {
     }
     for (const SceneSpec* scene : grader.scenes_of(*task)) {
       if (scene->hidden) continue;
-      auto image = grader.render(*task, *scene, mistake.dir);
+      auto image = grader.render(*task, *scene, mistake.dir, mistake.textures);
       if (!image) {
         print_diagnostics(image.diagnostics());
         ++failures;

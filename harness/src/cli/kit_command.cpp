@@ -147,7 +147,7 @@ int run_kit(const KitOptions& opt) {
   }
   std::vector<MistakeSpec> mistakes;
   if (!sheet->mistakes_file.empty()) {
-    auto loaded = load_mistakes(sheet->mistakes_file);
+    auto loaded = load_mistakes(sheet->mistakes_file, sheet->textures);
     if (!loaded) {
       print_diagnostics(loaded.diagnostics());
       return kExitSetup;

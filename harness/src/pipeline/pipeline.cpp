@@ -13,6 +13,7 @@
 
 #include "shadergrade/files.hpp"
 #include "shadergrade/glsl.hpp"
+#include "shadergrade/lean.hpp"
 #include "shadergrade/mesh.hpp"
 #include "shadergrade/text.hpp"
 #include "shadergrade/texture.hpp"
@@ -264,6 +265,12 @@ Result<ShaderSource> read_shader(const fs::path& path, ShaderStage stage, const 
   return ShaderSource{stage, shown, std::move(*text)};
 }
 
+// Texture units of the contracts (the sheets' READMEs).
+constexpr int kNormalMapUnit = 0;
+constexpr int kAlbedoMapUnit = 1;
+constexpr int kLeanFirstUnit = 2;
+constexpr int kLeanSecondUnit = 3;
+
 std::vector<Uniform> contract_uniforms(const SceneSpec& scene) {
   const glm::mat4 model = scene.model.matrix();
   const glm::mat4 view = glm::lookAt(scene.camera.eye, scene.camera.target, scene.camera.up);
@@ -283,11 +290,37 @@ std::vector<Uniform> contract_uniforms(const SceneSpec& scene) {
       {"uKd", scene.kd},
       {"uKs", scene.ks},
       {"uShininess", scene.shininess},
-      {"uNormalMap", 0},
-      {"uAlbedoMap", 1},
+      {"uNormalMap", kNormalMapUnit},
+      {"uAlbedoMap", kAlbedoMapUnit},
       {"uGamma", scene.gamma},
+      {"uLeanFirst", kLeanFirstUnit},
+      {"uLeanSecond", kLeanSecondUnit},
   };
 }
+
+namespace {
+// A texture as the backend takes it: level 0, and the levels below it where
+// the harness makes them (empty: the backend averages level 0 itself).
+struct MipChain {
+  Image base;
+  std::vector<Image> levels;
+
+  static MipChain of(std::vector<Image> chain) {
+    MipChain out;
+    out.base = std::move(chain.front());
+    out.levels.assign(std::make_move_iterator(chain.begin() + 1),
+                      std::make_move_iterator(chain.end()));
+    return out;
+  }
+};
+}  // namespace
+
+// What the texture settings make of a scene's normal map.
+struct Grader::DerivedTextures {
+  MipChain normal_map;               // as bound to uNormalMap
+  MipChain lean_first, lean_second;  // empty unless the settings bind LEAN textures
+  float lean_scale = 1.0f;
+};
 
 // Everything a scene needs on the GPU side, loaded once per process.
 struct Grader::PreparedScene {
@@ -295,6 +328,8 @@ struct Grader::PreparedScene {
   Image normal_map;
   Image albedo_map;
   std::string content_hash;  // of the scene definition and every asset's bytes
+  // By TextureSettings::canonical(); made on first use.
+  mutable std::map<std::string, std::unique_ptr<DerivedTextures>> derived;
 };
 
 Grader::Grader(SheetSpec sheet, GraderOptions options)
@@ -440,6 +475,9 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
   } else {
     prepared->albedo_map = solid_texture(1.0f, 1.0f, 1.0f);
   }
+  // The texture settings shape the textures. Sheets that keep the defaults
+  // (which came first) keep the hashes they had before the settings existed.
+  if (!(sheet_.textures == TextureSettings{})) hash_input += '\n' + sheet_.textures.canonical();
   prepared->content_hash = hex64(content_hash(hash_input));
   const PreparedScene* result = prepared.get();
   scenes_[scene.id] = std::move(prepared);
@@ -471,16 +509,55 @@ Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
   return program;
 }
 
-Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene) {
+const Grader::DerivedTextures& Grader::derived(const PreparedScene& scene,
+                                               const TextureSettings& settings) {
+  auto& slot = scene.derived[settings.canonical()];
+  if (slot) return *slot;
+  slot = std::make_unique<DerivedTextures>();
+  if (settings.normal_map_bits == 16) {
+    slot->normal_map = MipChain::of(averaged_normal_chain(scene.normal_map, 16));
+  } else {
+    slot->normal_map.base = scene.normal_map;
+  }
+  if (settings.lean) {
+    LeanOptions options;
+    options.bits = settings.lean_bits;
+    options.average_normals = settings.lean_average_normals;
+    LeanTextures lean = make_lean_textures(scene.normal_map, options);
+    slot->lean_first = MipChain::of(std::move(lean.first));
+    slot->lean_second = MipChain::of(std::move(lean.second));
+    slot->lean_scale = lean.scale;
+  }
+  return *slot;
+}
+
+Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene,
+                           const TextureSettings& textures) {
   auto prepared = prepare(scene);
   if (!prepared) return prepared.diagnostics();
   auto b = backend();
   if (!b) return b.diagnostics();
+  const DerivedTextures& made = derived(**prepared, textures);
   DrawCall call;
   call.mesh = &(*prepared)->mesh;
   call.uniforms = contract_uniforms(scene);
-  call.textures = {{0, &(*prepared)->normal_map, true, true},
-                   {1, &(*prepared)->albedo_map, true, true}};
+  TextureBinding normal_map{kNormalMapUnit, &made.normal_map.base, true, true};
+  if (!made.normal_map.levels.empty()) {
+    normal_map.bits = 16;
+    normal_map.levels = &made.normal_map.levels;
+  }
+  call.textures = {normal_map, {kAlbedoMapUnit, &(*prepared)->albedo_map, true, true}};
+  if (textures.lean) {
+    call.uniforms.push_back({"uLeanScale", made.lean_scale});
+    int unit = kLeanFirstUnit;
+    for (const MipChain* chain : {&made.lean_first, &made.lean_second}) {
+      TextureBinding binding{unit++, &chain->base, true, true};
+      binding.bits = textures.lean_bits;
+      binding.srgb = textures.lean_srgb;
+      binding.levels = &chain->levels;
+      call.textures.push_back(binding);
+    }
+  }
   call.width = scene.width;
   call.height = scene.height;
   call.clear_color = scene.background;
@@ -492,27 +569,30 @@ Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene) {
 }
 
 Result<Image> Grader::render(const TaskSpec& task, const SceneSpec& scene,
-                             const fs::path& shader_dir) {
+                             const fs::path& shader_dir,
+                             const std::optional<TextureSettings>& textures) {
   Diagnostics diagnostics;
   auto program = build(task, shader_dir, diagnostics);
   if (!program) return diagnostics;
   set_activity("rendering scene '" + scene.id + "' of task '" + task.id + "'");
   Result<Image> image = [&] {
     Stopwatch watch(times_.render);
-    return draw(*program, scene);
+    return draw(*program, scene, textures.value_or(sheet_.textures));
   }();
   (*backend())->release_program(*program);
   return image;
 }
 
 std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
-                               const fs::path& shader_dir) {
+                               const fs::path& shader_dir, const TextureSettings& textures) {
   auto prepared = prepare(scene);
   auto vertex = file_bytes(shader_dir / task.vertex_file);
   auto fragment = file_bytes(shader_dir / task.fragment_file);
   auto r = renderer();
   std::string key = std::string(kRenderRevision) + '\n' + (r ? *r : std::string()) + '\n' + vertex +
                     '\n' + fragment + '\n' + (prepared ? (*prepared)->content_hash : std::string());
+  // A known mistake in the textures draws the same shaders differently.
+  if (!(textures == sheet_.textures)) key += '\n' + textures.canonical();
   return task.id + "-" + scene.id + "-" + hex64(content_hash(key));
 }
 
@@ -597,7 +677,8 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
 
   fs::path cached;
   if (!options_.cache_dir.empty()) {
-    cached = options_.cache_dir / (render_key(task, scene, solution.shader_dir) + ".img");
+    cached = options_.cache_dir /
+             (render_key(task, scene, solution.shader_dir, solution.textures) + ".img");
     if (auto image = read_cached_image(cached)) {
       return remember({std::make_shared<const Image>(std::move(*image)), "cached", {}});
     }
@@ -625,7 +706,7 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
   }
   set_activity("rendering " + solution.name + " of task '" + task.id + "', scene '" + scene.id +
                "'");
-  auto image = draw(program, scene);
+  auto image = draw(program, scene, solution.textures);
   if (!image) return image.diagnostics();
   if (!cached.empty()) {
     fs::create_directories(options_.cache_dir, ec);
@@ -637,17 +718,17 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
 
 Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& scene) {
   Stopwatch watch(times_.reference);
-  return solution_image(
-      task, scene,
-      {"reference/" + task.id + "/" + scene.id, "the reference solution", sheet_.reference_dir,
-       baked_image_path(sheet_, task.id, scene.id), task.id + "/" + scene.id, /*memoize=*/true});
+  return solution_image(task, scene,
+                        {"reference/" + task.id + "/" + scene.id, "the reference solution",
+                         sheet_.reference_dir, baked_image_path(sheet_, task.id, scene.id),
+                         task.id + "/" + scene.id, /*memoize=*/true, sheet_.textures});
 }
 
 const std::vector<MistakeSpec>& Grader::mistakes() {
   if (!mistakes_) {
     mistakes_.emplace();
     if (!sheet_.mistakes_file.empty()) {
-      auto loaded = load_mistakes(sheet_.mistakes_file);
+      auto loaded = load_mistakes(sheet_.mistakes_file, sheet_.textures);
       if (loaded) {
         *mistakes_ = std::move(loaded.value());
       } else {
@@ -669,7 +750,7 @@ Result<ReferenceImage> Grader::mistake_image(const TaskSpec& task, const Mistake
   return solution_image(task, scene,
                         {entry, "known mistake '" + mistake.id + "'", mistake.dir,
                          baked_mistake_path(sheet_, task.id, mistake.id, scene.id), entry,
-                         /*memoize=*/false});
+                         /*memoize=*/false, mistake.textures.value_or(sheet_.textures)});
 }
 
 std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSpec& scene,
@@ -765,7 +846,7 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     set_activity("rendering scene '" + scene->id + "' of task '" + task.id + "'");
     Result<Image> image = [&] {
       Stopwatch watch(times_.render);
-      return draw(*program, *scene);
+      return draw(*program, *scene, sheet_.textures);
     }();
     auto reference_image = reference(task, *scene);
     set_activity("comparing scene '" + scene->id + "' of task '" + task.id + "'");
