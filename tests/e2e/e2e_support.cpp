@@ -11,11 +11,10 @@ namespace sg::e2e {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// A grader with the test cache; a spec that does not load ends the binary,
-// since every test using it would fail for the same reason.
-std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec) {
+// A spec that does not load ends the binary, since every test using it
+// would fail for the same reason.
+std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec,
+                                    const std::function<void(SheetSpec&, GraderOptions&)>& adjust) {
   auto sheet = load_sheet(spec);
   if (!sheet) {
     std::fprintf(stderr, "%s", sheet.diagnostics().to_string().c_str());
@@ -25,10 +24,9 @@ std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec) {
   options.include_hidden = true;
   options.flip_threads = 2;
   options.cache_dir = SHADERGRADE_TEST_CACHE;
+  if (adjust) adjust(sheet.value(), options);
   return std::make_unique<Grader>(std::move(sheet.value()), options);
 }
-
-}  // namespace
 
 Grader& sheet1_grader() {
   static std::unique_ptr<Grader> grader = make_grader(sheet1_dir());
@@ -37,6 +35,16 @@ Grader& sheet1_grader() {
 
 Grader& grading1_grader() {
   static std::unique_ptr<Grader> grader = make_grader(grading1_file());
+  return *grader;
+}
+
+Grader& sheet2_grader() {
+  static std::unique_ptr<Grader> grader = make_grader(sheet2_dir());
+  return *grader;
+}
+
+Grader& grading2_grader() {
+  static std::unique_ptr<Grader> grader = make_grader(grading2_file());
   return *grader;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,12 +19,26 @@ inline std::filesystem::path reference1_dir() { return source_dir() / "reference
 
 inline std::filesystem::path grading1_file() { return source_dir() / "grading/sheet1.toml"; }
 
+inline std::filesystem::path sheet2_dir() { return source_dir() / "exercises/sheet2"; }
+inline std::filesystem::path reference2_dir() { return source_dir() / "reference/sheet2"; }
+inline std::filesystem::path grading2_file() { return source_dir() / "grading/sheet2.toml"; }
+
 // The Sheet 1 grader shared by every test in the binary (a GL context costs
 // about 50 ms, the reference renders more): public scenes only.
 Grader& sheet1_grader();
 
 // The same on the tutors' grading file: public and hidden scenes.
 Grader& grading1_grader();
+
+// Sheet 2's, likewise.
+Grader& sheet2_grader();
+Grader& grading2_grader();
+
+// A fresh grader (not shared) for `spec` with the test cache; `adjust` may
+// change the loaded sheet and the options first.
+std::unique_ptr<Grader> make_grader(
+    const std::filesystem::path& spec,
+    const std::function<void(SheetSpec&, GraderOptions&)>& adjust = {});
 
 // A fresh temporary folder, removed with the object.
 class TempDir {
