@@ -59,6 +59,7 @@ sg_module(glsl DEPS sg_core glslang::glslang glslang::glslang-default-resource-l
 sg_module(render DEPS sg_image sg_mesh sg_glsl PkgConfig::OSMESA)
 sg_module(texture DEPS sg_image)
 sg_module(lean DEPS sg_image TEST_DEPS sg_texture)
+sg_module(uvspace DEPS sg_image sg_mesh)
 sg_module(spec DEPS sg_compare sg_glsl glm::glm tomlplusplus::tomlplusplus)
 sg_module(pipeline DEPS sg_spec sg_texture sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)
 sg_module(report DEPS sg_pipeline nlohmann_json::nlohmann_json Threads::Threads)
@@ -66,7 +67,7 @@ sg_module(calibrate DEPS sg_pipeline)
 sg_module(batch DEPS sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(shadergrade_lib INTERFACE)
-target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_batch sg_pipeline sg_lean)
+target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_batch sg_pipeline sg_lean sg_uvspace)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(shadergrade ${cli_sources})
