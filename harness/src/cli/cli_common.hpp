@@ -143,5 +143,7 @@ Command add_merge_command(CLI::App& app);
 Command add_kit_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
+Command add_normalmap_command(CLI::App& app);
+Command add_lean_command(CLI::App& app);
 
 }  // namespace sg::cli
