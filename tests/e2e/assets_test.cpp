@@ -1,4 +1,4 @@
-// The asset commands (normalmap, lean) on real files:
+// The asset commands (normalmap, lean, bake with two meshes) on real files:
 // what they write, and a clear message with exit code 2 for every bad input.
 #include <gtest/gtest.h>
 
@@ -103,6 +103,23 @@ TEST(LeanCommand, TheMistakesWarn) {
   EXPECT_EQ(occurrences(r.output, "wrong on purpose"), 2) << r.output;
 }
 
+TEST(BakeCommand, AMeshBakedOntoItselfIsFlat) {
+  TempDir dir;
+  const fs::path out = dir.path() / "knot-n.png";
+  const CommandResult r =
+      run_shadergrade("bake " + kKnot + " " + kKnot + " -o " + quoted(out) + " --size 128");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(" 0 without a hit"), std::string::npos) << r.output;
+  auto map = read_image(out);
+  ASSERT_TRUE(map);
+  ASSERT_EQ(map->width, 128);
+  for (std::size_t i = 0; i < map->pixels.size(); i += 3) {
+    ASSERT_NEAR(map->pixels[i], 0.5f, 1.01f / 255) << i / 3;
+    ASSERT_NEAR(map->pixels[i + 1], 0.5f, 1.01f / 255) << i / 3;
+    ASSERT_GE(map->pixels[i + 2], 254.0f / 255) << i / 3;
+  }
+}
+
 // Every bad input: exit code 2 and a message that names the file.
 TEST(AssetCommands, BadInputsAreNamedWithExitCodeTwo) {
   TempDir dir;
@@ -131,6 +148,9 @@ TEST(AssetCommands, BadInputsAreNamedWithExitCodeTwo) {
       {"normalmap " + quoted(n) + " --to-tangent " + quoted(dir.path() / "none.obj") + " -o " +
            quoted(out),
        (dir.path() / "none.obj").string()},
+      {"bake " + kKnot + " " + quoted(no_uv) + " -o " + quoted(out), no_uv.string()},
+      {"bake " + quoted(dir.path() / "none.obj") + " " + kKnot + " -o " + quoted(out),
+       (dir.path() / "none.obj").string()},
   };
   for (const Case& c : cases) {
     const CommandResult r = run_shadergrade(c.arguments);
@@ -142,7 +162,8 @@ TEST(AssetCommands, BadInputsAreNamedWithExitCodeTwo) {
   for (const std::string& arguments : std::vector<std::string>{
            "normalmap " + kHeight, "normalmap " + kHeight + " -o x.png --bits 12",
            "normalmap " + kHeight + " -o x.png --filter roberts",
-           "lean " + quoted(n) + " -o x --bits 4"}) {
+           "lean " + quoted(n) + " -o x --bits 4", "bake " + kKnot + " -o x.png",
+           std::string("bake --size 64")}) {
     EXPECT_EQ(run_shadergrade(arguments).exit_code, 2) << arguments;
   }
 }
