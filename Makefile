@@ -43,7 +43,7 @@ test:
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 	@echo; echo "Calibration margins (full tables in $(BUILD)/calibration/):"
-	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*.txt
+	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*/*.txt
 
 $(SANITIZE_BUILD)/Makefile:
 	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \

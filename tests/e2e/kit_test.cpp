@@ -105,6 +105,31 @@ TEST_F(Kit, ConfiguresWithoutItsTests) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// A kit of another sheet: its check, run in the kit without --sheet, grades
+// that sheet, and its README names that sheet's folders.
+TEST(KitCommand, OfSheet2ChecksSheet2ByDefault) {
+  TempDir dir, student;
+  const fs::path kit = dir.path() / "kit";
+  CommandResult made = run_shadergrade("kit --sheet exercises/sheet2 --out '" + kit.string() + "'");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  auto readme = read_file(kit / "README.md");
+  ASSERT_TRUE(readme.has_value());
+  EXPECT_NE(readme->find("exercises/sheet2/README.md"), std::string::npos) << *readme;
+  EXPECT_EQ(readme->find("sheet1"), std::string::npos) << *readme;
+  EXPECT_TRUE(fs::exists(kit / "reference/sheet2/images/mistakes/lean/moments-8bit/horizon.png"));
+
+  copy_shaders({reference2_dir(), reference2_dir() / "mistakes/lean/bbt-not-subtracted"},
+               kit / "student/sheet2");
+  CommandResult r =
+      run_command("cd '" + kit.string() + "' && '" + SHADERGRADE_BINARY +
+                  "' check --images none --out '" + (dir.path() / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("Sheet 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("toksvig  PASS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lean     FAIL"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the second moment M itself"), std::string::npos) << r.output;
+}
+
 TEST(KitCommand, RefusesAGradingFileAndAFolderInUse) {
   TempDir dir;
   CommandResult grading = run_shadergrade("kit --sheet grading/sheet1.toml --out '" +

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "shadergrade/files.hpp"
 
@@ -22,6 +24,19 @@ bool use_color(const std::string& mode) {
   if (mode == "always") return true;
   if (mode == "never") return false;
   return std::getenv("NO_COLOR") == nullptr && isatty(STDOUT_FILENO) != 0;
+}
+
+std::string default_sheet() {
+  const std::string first = "exercises/sheet1";
+  std::error_code ec;
+  if (std::filesystem::exists(first + "/sheet.toml", ec)) return first;
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator("exercises", ec)) {
+    if (std::filesystem::exists(entry.path() / "sheet.toml", ec)) {
+      found.push_back(entry.path().generic_string());
+    }
+  }
+  return found.size() == 1 ? found.front() : first;
 }
 
 void add_common(CLI::App* app, CommonOptions& common) {

@@ -37,8 +37,13 @@ bool write_output(const std::filesystem::path& path, const std::string& text);
 // "auto" colours a terminal unless NO_COLOR is set.
 bool use_color(const std::string& mode);
 
+// The sheet a command grades when --sheet is not given: exercises/sheet1, or
+// where that is absent the only sheet under exercises/ (a student kit of
+// another sheet holds just that one).
+std::string default_sheet();
+
 struct CommonOptions {
-  std::string sheet = "exercises/sheet1";
+  std::string sheet = default_sheet();
   std::string driver;
   int threads = 2;
   double time_limit = 60;

@@ -169,7 +169,18 @@ int run_kit(const KitOptions& opt) {
   // CI for the student's repository, and the student's README.
   kit.copy(*root / "grading/ci/github-workflow.yml", ".github/workflows/shadergrade.yml");
   kit.copy(*root / "grading/ci/gitlab-ci.yml", ".gitlab-ci.yml");
-  kit.copy(*root / "grading/kit/README.md", "README.md");
+  // The student's README names Sheet 1's folders; a kit of another sheet
+  // gets its own names there.
+  if (auto readme = read_file(*root / "grading/kit/README.md")) {
+    for (std::size_t at = 0;
+         sheet->id != "sheet1" && (at = readme->find("sheet1", at)) != std::string::npos;
+         at += sheet->id.size()) {
+      readme->replace(at, 6, sheet->id);
+    }
+    kit.write(*root / "README.md", *readme);
+  } else {
+    kit.diagnostics().error(display_path(*root / "grading/kit/README.md"), 0, "cannot be read");
+  }
   print_diagnostics(kit.diagnostics());
   if (kit.diagnostics().has_errors()) return kExitSetup;
 
