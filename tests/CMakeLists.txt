@@ -25,47 +25,59 @@ endif()
 # with those configurations against the committed (llvmpipe, 256-bit)
 # baked images. Each report lands in build/calibration/ and `make test`
 # prints its summary, so an eroding margin shows before it fails.
-set(SG_CALIBRATION ${CMAKE_BINARY_DIR}/calibration)
-set(SG_ALTERNATIVES ${PROJECT_SOURCE_DIR}/tests/data/alternatives/sheet1/alternatives.toml)
 set(SG_REQUIRED_MARGIN 2)
 
-add_test(NAME calibration.bake-softpipe
-         COMMAND shadergrade bake --sheet grading/sheet1.toml --no-mistakes --driver softpipe
-                 --out ${SG_CALIBRATION}/softpipe
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(calibration.bake-softpipe PROPERTIES
-  FIXTURES_SETUP sg_softpipe_images ENVIRONMENT GALLIUM_DRIVER=softpipe LABELS calibration)
-
-add_test(NAME calibration.bake-llvmpipe-128
-         COMMAND shadergrade bake --sheet grading/sheet1.toml --no-mistakes
-                 --out ${SG_CALIBRATION}/llvmpipe-128
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(calibration.bake-llvmpipe-128 PROPERTIES
-  FIXTURES_SETUP sg_lp128_images ENVIRONMENT LP_NATIVE_VECTOR_WIDTH=128 LABELS calibration)
-
-add_test(NAME calibration.llvmpipe
-         COMMAND shadergrade calibrate --sheet grading/sheet1.toml
-                 --alternatives ${SG_ALTERNATIVES}
-                 --reference-images softpipe=${SG_CALIBRATION}/softpipe
-                 --reference-images llvmpipe-128=${SG_CALIBRATION}/llvmpipe-128
-                 --out ${SG_CALIBRATION}/out-llvmpipe --report ${SG_CALIBRATION}/llvmpipe.txt
-                 --require-margin ${SG_REQUIRED_MARGIN}
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(calibration.llvmpipe PROPERTIES
-  FIXTURES_REQUIRED "sg_softpipe_images;sg_lp128_images" LABELS calibration)
-
-foreach(config softpipe llvmpipe-128)
-  if(config STREQUAL softpipe)
-    set(env GALLIUM_DRIVER=softpipe)
+foreach(sheet sheet1 sheet2)
+  # Sheet 1's tests keep their names; each further sheet's carry its id.
+  if(sheet STREQUAL sheet1)
+    set(prefix calibration)
   else()
-    set(env LP_NATIVE_VECTOR_WIDTH=128)
+    set(prefix calibration.${sheet})
   endif()
-  add_test(NAME calibration.student-on-${config}
-           COMMAND shadergrade calibrate --sheet exercises/sheet1 --baked
+  set(SG_CALIBRATION ${CMAKE_BINARY_DIR}/calibration/${sheet})
+  set(SG_ALTERNATIVES ${PROJECT_SOURCE_DIR}/tests/data/alternatives/${sheet}/alternatives.toml)
+
+  add_test(NAME ${prefix}.bake-softpipe
+           COMMAND shadergrade bake --sheet grading/${sheet}.toml --no-mistakes --driver softpipe
+                   --out ${SG_CALIBRATION}/softpipe
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${prefix}.bake-softpipe PROPERTIES
+    FIXTURES_SETUP sg_${sheet}_softpipe_images ENVIRONMENT GALLIUM_DRIVER=softpipe
+    LABELS calibration)
+
+  add_test(NAME ${prefix}.bake-llvmpipe-128
+           COMMAND shadergrade bake --sheet grading/${sheet}.toml --no-mistakes
+                   --out ${SG_CALIBRATION}/llvmpipe-128
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${prefix}.bake-llvmpipe-128 PROPERTIES
+    FIXTURES_SETUP sg_${sheet}_lp128_images ENVIRONMENT LP_NATIVE_VECTOR_WIDTH=128
+    LABELS calibration)
+
+  add_test(NAME ${prefix}.llvmpipe
+           COMMAND shadergrade calibrate --sheet grading/${sheet}.toml
                    --alternatives ${SG_ALTERNATIVES}
-                   --out ${SG_CALIBRATION}/out-${config} --report ${SG_CALIBRATION}/${config}.txt
+                   --reference-images softpipe=${SG_CALIBRATION}/softpipe
+                   --reference-images llvmpipe-128=${SG_CALIBRATION}/llvmpipe-128
+                   --out ${SG_CALIBRATION}/out-llvmpipe --report ${SG_CALIBRATION}/llvmpipe.txt
                    --require-margin ${SG_REQUIRED_MARGIN}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(calibration.student-on-${config} PROPERTIES
-    ENVIRONMENT ${env} LABELS calibration)
+  set_tests_properties(${prefix}.llvmpipe PROPERTIES
+    FIXTURES_REQUIRED "sg_${sheet}_softpipe_images;sg_${sheet}_lp128_images" LABELS calibration)
+
+  foreach(config softpipe llvmpipe-128)
+    if(config STREQUAL softpipe)
+      set(env GALLIUM_DRIVER=softpipe)
+    else()
+      set(env LP_NATIVE_VECTOR_WIDTH=128)
+    endif()
+    add_test(NAME ${prefix}.student-on-${config}
+             COMMAND shadergrade calibrate --sheet exercises/${sheet} --baked
+                     --alternatives ${SG_ALTERNATIVES}
+                     --out ${SG_CALIBRATION}/out-${config}
+                     --report ${SG_CALIBRATION}/${config}.txt
+                     --require-margin ${SG_REQUIRED_MARGIN}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${prefix}.student-on-${config} PROPERTIES
+      ENVIRONMENT ${env} LABELS calibration)
+  endforeach()
 endforeach()
