@@ -152,7 +152,8 @@ TEST(NormalMapOptions, StrengthAndLevelScaleTheSlopeAsDocumented) {
     o.strength = strength;
     o.level = level;
     o.bits = 0;
-    const float* p = normal_map_from_height(ramp, o).pixel(30, 2);
+    const Image map = normal_map_from_height(ramp, o);  // kept: p points into it
+    const float* p = map.pixel(30, 2);
     return -decode(p[0]) / decode(p[2]);  // -nx / nz = 8 k a
   };
   EXPECT_NEAR(slope(1.0f, 0.0f), 8.0f * a, 1e-5);
