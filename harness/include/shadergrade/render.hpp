@@ -29,9 +29,21 @@ struct Uniform {
 
 struct TextureBinding {
   int unit = 0;
-  const Image* image = nullptr;  // uploaded as 8-bit RGB (GL_RGB8), never as sRGB
-  bool mipmaps = true;           // trilinear filtering with generated mipmaps
+  const Image* image = nullptr;  // level 0, uploaded as `bits`-bit unsigned normalised RGB
+  bool mipmaps = true;           // trilinear filtering with mipmaps (computed unless `levels`)
   bool repeat = true;            // GL_REPEAT, else GL_CLAMP_TO_EDGE
+  // 8 uploads GL_RGB8, 16 GL_RGB16: LEAN mapping's second moments need more
+  // than 8 bits, and the float Image is converted directly, losing nothing more.
+  int bits = 8;
+  // GL_SRGB8 instead of GL_RGB8 (8 bits only): the sampler decodes sRGB, as
+  // when a data texture is wrongly marked as colour. Off, texels reach the
+  // shader as stored.
+  bool srgb = false;
+  // Mip levels 1..n supplied by the caller (LEAN maps filter their moments,
+  // not their colours), used instead of the computed chain when `mipmaps` is
+  // set. Each level is max(1, floor(previous / 2)) in each dimension; the
+  // chain may stop before 1x1 (GL_TEXTURE_MAX_LEVEL is then n).
+  const std::vector<Image>* levels = nullptr;
 };
 
 struct DrawCall {

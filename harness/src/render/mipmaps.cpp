@@ -56,29 +56,39 @@ std::vector<float> downsample(const std::vector<float>& source, int sw, int sh, 
   return result;
 }
 
-}  // namespace
-
-std::vector<MipLevel> build_mip_chain(const unsigned char* base, int width, int height) {
-  std::vector<MipLevel> levels;
+template <class Texel>
+std::vector<BasicMipLevel<Texel>> build_chain(const Texel* base, int width, int height,
+                                              float max_value) {
+  std::vector<BasicMipLevel<Texel>> levels;
   if (base == nullptr || width < 1 || height < 1) return levels;
   std::vector<float> current(base, base + static_cast<std::size_t>(width) * height * 3);
   int w = width, h = height;
   while (w > 1 || h > 1) {
     const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
     current = downsample(current, w, h, nw, nh);
-    MipLevel level;
+    BasicMipLevel<Texel> level;
     level.width = nw;
     level.height = nh;
     level.texels.resize(current.size());
     for (std::size_t i = 0; i < current.size(); ++i) {
-      // Values stay within [0, 255]: the weights sum to one.
-      level.texels[i] = static_cast<unsigned char>(std::min(255.0f, current[i] + 0.5f));
+      // Values stay within [0, max_value]: the weights sum to one.
+      level.texels[i] = static_cast<Texel>(std::min(max_value, current[i] + 0.5f));
     }
     levels.push_back(std::move(level));
     w = nw;
     h = nh;
   }
   return levels;
+}
+
+}  // namespace
+
+std::vector<MipLevel> build_mip_chain(const unsigned char* base, int width, int height) {
+  return build_chain(base, width, height, 255.0f);
+}
+
+std::vector<MipLevel16> build_mip_chain(const std::uint16_t* base, int width, int height) {
+  return build_chain(base, width, height, 65535.0f);
 }
 
 }  // namespace sg::render

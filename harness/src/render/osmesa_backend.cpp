@@ -179,6 +179,64 @@ unsigned char to_unorm8(float value) {
   return static_cast<unsigned char>(value * 255.0f + 0.5f);
 }
 
+unsigned short to_unorm16(float value) {
+  if (!(value > 0.0f)) return 0;
+  if (value >= 1.0f) return 65535;
+  return static_cast<unsigned short>(value * 65535.0f + 0.5f);
+}
+
+// The cache key of a texture: its texels and everything else that changes
+// what the GL texture holds (format, supplied levels).
+std::uint64_t texture_hash(const TextureBinding& binding) {
+  const Image& image = *binding.image;
+  std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
+  const bool supplied = binding.mipmaps && binding.levels != nullptr;
+  const int format[3] = {binding.bits, binding.srgb ? 1 : 0, supplied ? 1 : 0};
+  hash = content_hash(format, sizeof format, hash);
+  if (supplied) {
+    for (const Image& level : *binding.levels) {
+      const int size[2] = {level.width, level.height};
+      hash = content_hash(size, sizeof size, hash);
+      hash = content_hash(level.pixels.data(), level.pixels.size() * sizeof(float), hash);
+    }
+  }
+  return hash;
+}
+
+// What is wrong with a binding's format or supplied levels, empty when
+// nothing is.
+std::string texture_format_problem(const TextureBinding& binding) {
+  const std::string unit = "the texture on unit " + std::to_string(binding.unit);
+  if (binding.bits != 8 && binding.bits != 16) {
+    return unit + " has " + std::to_string(binding.bits) + " bits per channel; 8 or 16 are offered";
+  }
+  if (binding.srgb && binding.bits != 8) {
+    return unit + " is sRGB with " + std::to_string(binding.bits) +
+           " bits per channel; sRGB textures have 8";
+  }
+  if (!binding.mipmaps || binding.levels == nullptr) return {};
+  int width = binding.image->width, height = binding.image->height;
+  int number = 1;
+  for (const Image& level : *binding.levels) {
+    if (width == 1 && height == 1) {
+      return unit + " has " + std::to_string(binding.levels->size()) +
+             " mip levels below level 0, more than its " + std::to_string(number - 1) +
+             " down to 1x1";
+    }
+    width = std::max(1, width / 2);
+    height = std::max(1, height / 2);
+    if (level.width != width || level.height != height ||
+        level.pixels.size() != static_cast<std::size_t>(width) * height * 3) {
+      return unit + "'s mip level " + std::to_string(number) + " is " +
+             std::to_string(level.width) + "x" + std::to_string(level.height) + "; it must be " +
+             std::to_string(width) + "x" + std::to_string(height) + ", half of level " +
+             std::to_string(number - 1) + " rounded down";
+    }
+    ++number;
+  }
+  return {};
+}
+
 // A channel of the framebuffer as a display would show it; NaN counts as 0.
 float to_unit(float value) {
   if (!(value > 0.0f)) return 0.0f;
@@ -619,11 +677,20 @@ OsmesaBackend::MeshEntry* OsmesaBackend::upload_mesh(const Mesh& mesh, Diagnosti
   return &meshes_.back();
 }
 
-void OsmesaBackend::convert_texels(const Image& image) {
+void OsmesaBackend::convert_texels(const Image& image, int bits) {
   // Row 0 of an Image is its top; GL's first row is t = 0. Flipping puts the
   // image's bottom at v = 0, the convention of OBJ files and of OpenGL.
   const auto w = static_cast<std::size_t>(image.width);
   const auto h = static_cast<std::size_t>(image.height);
+  if (bits == 16) {
+    texels16_.resize(w * h * 3);
+    for (std::size_t row = 0; row < h; ++row) {
+      const float* src = image.pixels.data() + (h - 1 - row) * w * 3;
+      std::uint16_t* dst = texels16_.data() + row * w * 3;
+      for (std::size_t i = 0; i < w * 3; ++i) dst[i] = to_unorm16(src[i]);
+    }
+    return;
+  }
   texels_.resize(w * h * 3);
   for (std::size_t row = 0; row < h; ++row) {
     const float* src = image.pixels.data() + (h - 1 - row) * w * 3;
@@ -632,31 +699,51 @@ void OsmesaBackend::convert_texels(const Image& image) {
   }
 }
 
-void OsmesaBackend::upload_mipmaps(TextureEntry& entry) {
-  const std::vector<MipLevel> levels = build_mip_chain(texels_.data(), entry.width, entry.height);
+void OsmesaBackend::upload_level(GLint level, int width, int height, int bits, bool srgb) {
+  if (bits == 16) {
+    glTexImage2D(GL_TEXTURE_2D, level, GL_RGB16, width, height, 0, GL_RGB, GL_UNSIGNED_SHORT,
+                 texels16_.data());
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, level, srgb ? GL_SRGB8 : GL_RGB8, width, height, 0, GL_RGB,
+                 GL_UNSIGNED_BYTE, texels_.data());
+  }
+}
+
+void OsmesaBackend::upload_mipmaps(TextureEntry& entry, bool srgb) {
   gl_.ActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, entry.texture);
   GLint level_number = 1;
-  for (const MipLevel& level : levels) {
-    glTexImage2D(GL_TEXTURE_2D, level_number++, GL_RGB8, level.width, level.height, 0, GL_RGB,
-                 GL_UNSIGNED_BYTE, level.texels.data());
+  if (entry.bits == 16) {
+    for (const MipLevel16& level : build_mip_chain(texels16_.data(), entry.width, entry.height)) {
+      glTexImage2D(GL_TEXTURE_2D, level_number++, GL_RGB16, level.width, level.height, 0, GL_RGB,
+                   GL_UNSIGNED_SHORT, level.texels.data());
+    }
+  } else {
+    // An sRGB texture's levels are filtered as stored, like its level 0 is
+    // uploaded: the mistake it models is in the format, not in the data.
+    for (const MipLevel& level : build_mip_chain(texels_.data(), entry.width, entry.height)) {
+      glTexImage2D(GL_TEXTURE_2D, level_number++, srgb ? GL_SRGB8 : GL_RGB8, level.width,
+                   level.height, 0, GL_RGB, GL_UNSIGNED_BYTE, level.texels.data());
+    }
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   entry.has_mipmaps = true;
   ++stats_.mipmap_generations;
 }
 
-OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const Image& image, bool mipmaps,
+OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const TextureBinding& binding,
                                                            Diagnostics& diagnostics) {
+  const Image& image = *binding.image;
+  const bool supplied = binding.mipmaps && binding.levels != nullptr;
   const std::string what = "uploading a " + std::to_string(image.width) + "x" +
                            std::to_string(image.height) + " texture";
-  const std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
+  const std::uint64_t hash = texture_hash(binding);
   for (TextureEntry& entry : textures_) {
     if (entry.hash == hash && entry.width == image.width && entry.height == image.height) {
       entry.last_used = tick_;
-      if (mipmaps && !entry.has_mipmaps) {
-        convert_texels(image);
-        upload_mipmaps(entry);
+      if (binding.mipmaps && !entry.has_mipmaps) {
+        convert_texels(image, binding.bits);
+        upload_mipmaps(entry, binding.srgb);
         diagnostics.append(drain_errors(what + "'s mipmaps"));
         if (diagnostics.has_errors()) return nullptr;
       }
@@ -668,21 +755,31 @@ OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const Image& image, b
       textures_, kMaxCachedTextures,
       [](const gl::Functions&, TextureEntry& e) { glDeleteTextures(1, &e.texture); }, gl_);
 
-  convert_texels(image);
   TextureEntry entry;
   entry.hash = hash;
   entry.width = image.width;
   entry.height = image.height;
+  entry.bits = binding.bits;
   entry.last_used = tick_;
   glGenTextures(1, &entry.texture);
   gl_.ActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, entry.texture);
-  // GL_RGB8, never an sRGB format: texel values reach the shader as stored.
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
-               texels_.data());
+  convert_texels(image, binding.bits);
+  upload_level(0, image.width, image.height, binding.bits, binding.srgb);
+  if (supplied) {
+    GLint level_number = 1;
+    for (const Image& level : *binding.levels) {
+      convert_texels(level, binding.bits);
+      upload_level(level_number++, level.width, level.height, binding.bits, binding.srgb);
+    }
+    // A chain that stops before 1x1 is complete only up to its last level.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL,
+                    static_cast<GLint>(binding.levels->size()));
+    entry.has_mipmaps = true;
+  }
   glBindTexture(GL_TEXTURE_2D, 0);
   ++stats_.texture_uploads;
-  if (mipmaps) upload_mipmaps(entry);
+  if (binding.mipmaps && !supplied) upload_mipmaps(entry, binding.srgb);  // from level 0's texels
 
   Diagnostics errors = drain_errors(what);
   if (errors.has_errors()) {
@@ -822,6 +919,8 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
       diagnostics.error({}, 0,
                         "the texture on unit " + std::to_string(binding.unit) + " is larger than " +
                             std::to_string(max_texture_size_) + " pixels");
+    } else if (const std::string problem = texture_format_problem(binding); !problem.empty()) {
+      diagnostics.error({}, 0, problem);
     }
   }
   if (diagnostics.has_errors()) return diagnostics;
@@ -831,7 +930,7 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
   // Only the GL names are kept: the next upload may move the entries.
   std::vector<GLuint> texture_names;
   for (const TextureBinding& binding : call.textures) {
-    TextureEntry* texture = upload_texture(*binding.image, binding.mipmaps, diagnostics);
+    TextureEntry* texture = upload_texture(binding, diagnostics);
     if (texture == nullptr) return diagnostics;
     texture_names.push_back(texture->texture);
   }

@@ -76,8 +76,9 @@ class OsmesaBackend final : public Backend {
     std::uint64_t last_used = 0;
   };
   struct TextureEntry {
-    std::uint64_t hash = 0;
+    std::uint64_t hash = 0;  // of the texels, the format and any supplied levels
     int width = 0, height = 0;
+    int bits = 8;
     GLuint texture = 0;
     bool has_mipmaps = false;
     std::uint64_t last_used = 0;
@@ -89,11 +90,15 @@ class OsmesaBackend final : public Backend {
   Diagnostics drain_errors(const std::string& what);
   Diagnostics ensure_target(int width, int height);
   MeshEntry* upload_mesh(const Mesh& mesh, Diagnostics& diagnostics);
-  // Level 0 is uploaded once per content; the mipmap levels (computed on the
-  // CPU, see mipmaps.hpp) when a binding first asks for them.
-  TextureEntry* upload_texture(const Image& image, bool mipmaps, Diagnostics& diagnostics);
-  void convert_texels(const Image& image);   // into texels_, as 8-bit RGB rows bottom-up
-  void upload_mipmaps(TextureEntry& entry);  // from texels_
+  // Level 0 is uploaded once per content and format; the mipmap levels
+  // (computed on the CPU, see mipmaps.hpp) when a binding first asks for them,
+  // or the binding's own levels with level 0.
+  TextureEntry* upload_texture(const TextureBinding& binding, Diagnostics& diagnostics);
+  // Into texels_ (8 bits) or texels16_ (16 bits), as RGB rows bottom-up.
+  void convert_texels(const Image& image, int bits);
+  // glTexImage2D of texels_ or texels16_ as `level` of the bound texture.
+  void upload_level(GLint level, int width, int height, int bits, bool srgb);
+  void upload_mipmaps(TextureEntry& entry, bool srgb);  // computed from level 0's texels
   GLint uniform_location(Program& program, const std::string& name);
   const UniformInfo* uniform_info(const Program& program, const std::string& name) const;
   void set_uniform(GLint location, std::size_t kind, const float* floats, GLint integer);
@@ -125,6 +130,7 @@ class OsmesaBackend final : public Backend {
 
   std::vector<float> readback_;
   std::vector<unsigned char> texels_;
+  std::vector<std::uint16_t> texels16_;
   Stats stats_;
 };
 

@@ -343,6 +343,154 @@ TEST_F(OsmesaTest, MipmapsAreSampledWhenTheTextureIsMinified) {
   backend_->release_program(program);
 }
 
+// Amplifies the texel's distance from 0.5, so that 16-bit precision shows.
+const char* kAmplifyFragment = R"(#version 330 core
+in vec2 vTexCoord;
+uniform sampler2D uTexture;
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = vec4((texture(uTexture, vTexCoord).rgb - 0.5) * 256.0, 1.0); }
+)";
+
+const char* kLodFragment = R"(#version 330 core
+in vec2 vTexCoord;
+uniform sampler2D uTexture;
+uniform float uLod;
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = vec4(textureLod(uTexture, vTexCoord, uLod).rgb, 1.0); }
+)";
+
+TEST_F(OsmesaTest, SixteenBitTexturesKeepWhatEightBitsRound) {
+  const ProgramId program = build(kAmplifyFragment);
+  const Mesh quad = full_screen_quad();
+  const float stored = 0.5f + 1.0f / 1024;  // 127.75 in 8 bits, 32831.4 in 16
+  Image texture(16, 16, stored);
+  DrawCall call;
+  call.mesh = &quad;
+  // One draw magnified (level 0), one minified (the computed 16-bit levels).
+  for (int size : {32, 4}) {
+    call.width = call.height = size;
+    for (int bits : {16, 8}) {
+      call.textures = {{.unit = 0, .image = &texture, .bits = bits}};
+      const Result<Image> image = backend_->draw(program, call);
+      ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+      // llvmpipe filters 16-bit texels in 2^-17 steps: 0.248 reads as 0.252.
+      // 8 bits would give 0.502, an 8-bit step more or less a whole 1.0.
+      const float expected =
+          bits == 16 ? (32831.0f / 65535 - 0.5f) * 256 : (128.0f / 255 - 0.5f) * 256;
+      EXPECT_NEAR(image->pixel(1, 1)[0], expected, bits == 16 ? 5e-3f : 1e-3f)
+          << bits << " bits, " << size << " pixels: " << color_at(*image, 1, 1);
+    }
+  }
+  backend_->release_program(program);
+}
+
+TEST_F(OsmesaTest, SrgbTexturesAreDecodedWhenSampled) {
+  const ProgramId program = build(kTextureFragment);
+  const Mesh quad = full_screen_quad();
+  Image texture(4, 4, 0.5f);
+  DrawCall call;
+  call.mesh = &quad;
+  call.width = call.height = 8;
+  for (bool srgb : {true, false}) {
+    call.textures = {{.unit = 0, .image = &texture, .srgb = srgb}};
+    const Result<Image> image = backend_->draw(program, call);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    // 128/255 decoded: ((0.50196 + 0.055) / 1.055)^2.4.
+    const float expected = srgb ? 0.2158f : 128.0f / 255;
+    EXPECT_NEAR(image->pixel(4, 4)[1], expected, 2e-3f)
+        << "srgb " << srgb << ": " << color_at(*image, 4, 4);
+  }
+  call.textures = {{.unit = 0, .image = &texture, .bits = 16, .srgb = true}};
+  const Result<Image> refused = backend_->draw(program, call);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.diagnostics().to_string().find("sRGB textures have 8"), std::string::npos)
+      << refused.diagnostics().to_string();
+  backend_->release_program(program);
+}
+
+TEST_F(OsmesaTest, SuppliedMipLevelsAreWhatAMinifiedDrawSamples) {
+  const ProgramId program = build(kLodFragment);
+  const Mesh quad = full_screen_quad();
+  const Image base(8, 8, 0.0f);  // black; each level below has its own colour
+  auto solid = [](int size, glm::vec3 colour) {
+    Image level(size, size);
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x)
+        for (int c = 0; c < 3; ++c) level.pixel(x, y)[c] = colour[c];
+    return level;
+  };
+  const std::vector<glm::vec3> colours = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::vector<Image> levels = {solid(4, colours[0]), solid(2, colours[1]),
+                                     solid(1, colours[2])};
+  const std::vector<Image> short_chain = {solid(4, colours[0])};
+  DrawCall call;
+  call.mesh = &quad;
+  call.width = call.height = 8;
+  for (int lod = 0; lod <= 3; ++lod) {
+    call.uniforms = {{"uLod", static_cast<float>(lod)}};
+    call.textures = {{.unit = 0, .image = &base, .levels = &levels}};
+    Result<Image> image = backend_->draw(program, call);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    const glm::vec3 expected = lod == 0 ? glm::vec3(0.0f) : colours[lod - 1];
+    EXPECT_TRUE(same_color(*image, 4, 4, expected, 1e-6f)) << lod << ": " << color_at(*image, 4, 4);
+
+    // Stopping after level 1: GL_TEXTURE_MAX_LEVEL clamps the rest to it.
+    call.textures = {{.unit = 0, .image = &base, .levels = &short_chain}};
+    image = backend_->draw(program, call);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    EXPECT_TRUE(same_color(*image, 4, 4, lod == 0 ? glm::vec3(0.0f) : colours[0], 1e-6f))
+        << lod << " (short chain): " << color_at(*image, 4, 4);
+
+    // The same level 0 without levels: the computed chain, black throughout.
+    call.textures = {{.unit = 0, .image = &base}};
+    image = backend_->draw(program, call);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    EXPECT_TRUE(same_color(*image, 4, 4, glm::vec3(0.0f), 1e-6f))
+        << lod << " (computed): " << color_at(*image, 4, 4);
+  }
+  backend_->release_program(program);
+
+  // texture() on a draw half the texture's size reads level 1.
+  const ProgramId plain = build(kTextureFragment);
+  call.width = call.height = 4;
+  call.uniforms.clear();
+  call.textures = {{.unit = 0, .image = &base, .levels = &levels}};
+  const Result<Image> minified = backend_->draw(plain, call);
+  ASSERT_TRUE(minified.ok()) << minified.diagnostics().to_string();
+  EXPECT_TRUE(same_color(*minified, 2, 2, colours[0], 1e-6f)) << color_at(*minified, 2, 2);
+  backend_->release_program(plain);
+}
+
+TEST_F(OsmesaTest, AWrongMipLevelSizeIsAClearError) {
+  const ProgramId program = build(kTextureFragment);
+  const Mesh quad = full_screen_quad();
+  const Image base(8, 6, 0.5f);
+  DrawCall call;
+  call.mesh = &quad;
+  call.width = call.height = 4;
+  struct Case {
+    std::vector<Image> levels;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{Image(4, 4)}, "mip level 1 is 4x4; it must be 4x3"},
+      {{Image(4, 3), Image(2, 2)}, "mip level 2 is 2x2; it must be 2x1"},
+      {{Image(4, 3), Image(2, 1), Image(1, 1), Image(1, 1)}, "more than its 3 down to 1x1"},
+  };
+  for (const Case& c : cases) {
+    call.textures = {{.unit = 0, .image = &base, .levels = &c.levels}};
+    const Result<Image> image = backend_->draw(program, call);
+    ASSERT_FALSE(image.ok());
+    EXPECT_NE(image.diagnostics().to_string().find(c.message), std::string::npos)
+        << image.diagnostics().to_string();
+  }
+  // Sizes that fit: drawn.
+  const std::vector<Image> good = {Image(4, 3), Image(2, 1), Image(1, 1)};
+  call.textures = {{.unit = 0, .image = &base, .levels = &good}};
+  EXPECT_TRUE(backend_->draw(program, call).ok());
+  backend_->release_program(program);
+}
+
 TEST_F(OsmesaTest, TexturesAndMeshesAreUploadedOncePerContent) {
   const ProgramId program = build(kTextureFragment);
   Mesh quad = full_screen_quad();
