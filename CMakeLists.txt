@@ -49,7 +49,17 @@ endif()
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Two ways to a headless GL context: EGL always, OSMesa where it exists (Mesa
+# removed it in 25.1; without it the build renders with EGL only).
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+option(SHADERGRADE_OSMESA "Build the OSMesa backend where libOSMesa is found" ON)
+if(OSMESA_FOUND AND SHADERGRADE_OSMESA)
+  set(SHADERGRADE_HAVE_OSMESA ON)
+else()
+  set(SHADERGRADE_HAVE_OSMESA OFF)
+  message(STATUS "OSMesa not used: shadergrade renders with EGL only")
+endif()
 # OpenImageIO's CMake config in Debian 12 names OpenCV's include folder, so
 # find_package(OpenImageIO) fails without OpenCV; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

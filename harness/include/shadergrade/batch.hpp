@@ -220,6 +220,9 @@ struct BatchOptions {
   std::filesystem::path out;          // gradebook, journal, one folder per student
   std::string program;                // the shadergrade binary the children run
   int jobs = 2;
+  // The children's --backend and --driver: every submission renders alike.
+  std::string backend = "auto";
+  std::string gallium_driver;
   double task_time_limit = 30;            // seconds one task of one student may take
   std::size_t memory_limit = 3ull << 30;  // bytes of address space per child
   int shard_index = 0;                    // grade every shard_count-th submission

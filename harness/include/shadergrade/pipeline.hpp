@@ -70,7 +70,8 @@ struct CheckResult {
   std::string sheet_id;
   std::string sheet_version;
   std::string student_dir;
-  std::string renderer;
+  std::string renderer;  // backend.description()
+  BackendInfo backend;   // what rendered: API, renderer, driver version
   std::vector<TaskResult> tasks;
   Diagnostics diagnostics;  // problems outside any one task
   // True when a task could not be graded for a reason that is not the
@@ -93,7 +94,7 @@ struct PhaseTimes {
 };
 
 struct GraderOptions {
-  OsmesaOptions backend;
+  BackendOptions backend;
   // Reference renders are cached here, keyed by the content of everything
   // that shapes them; empty disables the cache.
   std::filesystem::path cache_dir;
@@ -174,12 +175,14 @@ class Grader {
   // record it so that a stale one is noticed.
   Result<std::string> scene_hash(const SceneSpec& scene);
 
-  // The renderer's description (creates the backend if needed).
+  // The renderer's description (creates the backend if needed):
+  // backend_info().description(), which keys the cached references.
   Result<std::string> renderer();
+  Result<BackendInfo> backend_info();
 
   // Takes the renderer's description as given (learnt by a probe in another
   // process), so that cache keys are had without making a GL context here.
-  void assume_renderer(std::string description);
+  void assume_backend(BackendInfo info);
 
   // Prepares every graded scene and reads every reference image that the
   // cache or the baked images hold, without rendering anything and without
@@ -245,7 +248,7 @@ class Grader {
   std::map<std::string, ReferenceImage> images_;  // references and mistakes, by Solution::memo
   std::map<std::string, ProgramId> solution_programs_;  // by task and shader folder
   std::optional<nlohmann::json> baked_manifest_;
-  std::optional<std::string> assumed_renderer_;
+  std::optional<BackendInfo> assumed_backend_;
   bool offline_ = false;  // while preloading: nothing may be rendered
   std::optional<std::vector<MistakeSpec>> mistakes_;
   Diagnostics mistakes_diagnostics_;

@@ -1,5 +1,6 @@
 // Rendering behind one small interface, so that spec, compare and grade are
-// tested without a GL context and another backend (EGL) can be added.
+// tested without a GL context, and OSMesa, EGL (and later others) render
+// behind it alike.
 //
 // Lifecycle: create a backend once per process; build programs; draw any
 // number of times; release programs; destroy the backend. A backend is not
@@ -65,13 +66,29 @@ struct ProgramBindings {
   std::vector<std::pair<std::string, int>> fragment_outputs;
 };
 
+// What rendered, recorded in every result file and with baked images.
+struct BackendInfo {
+  std::string name;            // "osmesa" or "egl"
+  std::string renderer;        // GL_RENDERER: "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string gl_version;      // GL_VERSION: "4.5 (Core Profile) Mesa 22.3.6"
+  std::string driver_version;  // the driver's part of GL_VERSION: "Mesa 22.3.6"
+  std::string vendor;          // GL_VENDOR: "Mesa/X.org"
+  std::string context;         // the context's API: "EGL 1.5 (Mesa Project), surfaceless platform"
+
+  // "llvmpipe (LLVM 15.0.6, 256 bits); OpenGL 4.5 (Core Profile) Mesa 22.3.6",
+  // the same through either API for the same driver: what renders the same
+  // images, and so what keys cached reference images.
+  std::string description() const { return renderer + "; OpenGL " + gl_version; }
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
 
-  // Renderer and version, recorded with baked images: "llvmpipe (LLVM 15.0.6,
-  // 256 bits); OpenGL 4.5 (Core Profile) Mesa 22.3.6".
-  virtual std::string renderer() const = 0;
+  virtual BackendInfo info() const = 0;
+
+  // info().description(), recorded with baked images.
+  std::string renderer() const { return info().description(); }
 
   // Compiles and links with the driver, binding `bindings` first. Driver
   // messages are re-addressed to the sources' paths and lines.
@@ -85,16 +102,27 @@ class Backend {
   virtual Result<Image> draw(ProgramId program, const DrawCall& call) = 0;
 };
 
-struct OsmesaOptions {
-  // Gallium driver: "" for Mesa's default (llvmpipe), or "softpipe", "llvmpipe".
-  // Set through GALLIUM_DRIVER before the first context is created.
+struct BackendOptions {
+  // "osmesa", "egl", or "auto": OSMesa where it can create a context (Mesa
+  // before 25.1 has it), else EGL.
+  std::string backend = "auto";
+  // Gallium driver: "" for Mesa's default (llvmpipe, or with EGL a GPU's
+  // driver where there is one), or "softpipe", "llvmpipe". Set through
+  // GALLIUM_DRIVER before the first context is created.
   std::string gallium_driver;
   int gl_major = 3;  // minimum core-profile version requested
   int gl_minor = 3;
 };
 
-// A headless OSMesa core-profile context. Fails with a clear message when no
-// core profile context can be created.
-Result<std::unique_ptr<Backend>> create_osmesa_backend(const OsmesaOptions& options = {});
+// The backends' names, for options and messages: {"auto", "osmesa", "egl"}.
+const std::vector<std::string>& backend_names();
+
+// The backend options.backend names. Fails with a clear message when it
+// cannot create a core profile context (with "auto", saying why for both).
+Result<std::unique_ptr<Backend>> create_backend(const BackendOptions& options = {});
+
+// A headless OSMesa or EGL core-profile context, whatever options.backend says.
+Result<std::unique_ptr<Backend>> create_osmesa_backend(const BackendOptions& options = {});
+Result<std::unique_ptr<Backend>> create_egl_backend(const BackendOptions& options = {});
 
 }  // namespace sg

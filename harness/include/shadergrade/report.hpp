@@ -84,4 +84,11 @@ std::string github_step_summary(const CheckResult& result, const SheetSpec& shee
 // passed, its figures and the known mistake it resembles.
 nlohmann::json check_result_json(const CheckResult& result);
 
+// {"name": "egl", "renderer": ..., "gl_version": ..., "driver_version": ...,
+// "vendor": ..., "context": ...}: what rendered, in every result file.
+nlohmann::json backend_json(const BackendInfo& info);
+BackendInfo backend_from_json(const nlohmann::json& json);  // missing fields stay empty
+// "egl: EGL 1.5 (Mesa Project), surfaceless platform"; empty for no backend.
+std::string backend_label(const BackendInfo& info);
+
 }  // namespace sg

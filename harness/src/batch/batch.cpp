@@ -64,6 +64,14 @@ class Grading {
   // What every check of the batch is run with, in a child of its own or in
   // the check server.
   std::vector<std::string> common_arguments() const {
+    std::vector<std::string> argv = common_flags();
+    argv.insert(argv.end(), {"--backend", options_.backend});
+    if (!options_.gallium_driver.empty())
+      argv.insert(argv.end(), {"--driver", options_.gallium_driver});
+    return argv;
+  }
+
+  std::vector<std::string> common_flags() const {
     return {"--sheet",
             options_.sheet.string(),
             "--cache",

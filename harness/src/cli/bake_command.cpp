@@ -7,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/image.hpp"
+#include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 
 namespace sg::cli {
@@ -89,14 +90,16 @@ int run_bake(const BakeOptions& opt) {
   options.include_hidden = true;
   Grader grader(spec, options);
   Watchdog watchdog(grader, opt.common.time_limit);
-  auto renderer = grader.renderer();
-  if (!renderer) {
-    print_diagnostics(renderer.diagnostics());
+  auto backend = grader.backend_info();
+  if (!backend) {
+    print_diagnostics(backend.diagnostics());
     return kExitSetup;
   }
+  const std::string renderer = backend->description();
   nlohmann::json manifest = {{"sheet", spec.id},
                              {"sheet_version", spec.version},
-                             {"renderer", *renderer},
+                             {"renderer", renderer},
+                             {"backend", backend_json(*backend)},
                              {"harness_version", SHADERGRADE_VERSION},
                              {"images", nlohmann::json::object()}};
   int failures = 0;
@@ -130,7 +133,7 @@ int run_bake(const BakeOptions& opt) {
   if (opt.mistakes) failures += bake_mistakes(grader, manifest);
   const bool written =
       write_output(spec.baked_images_dir / "manifest.json", manifest.dump(2) + "\n");
-  std::cout << "renderer: " << *renderer << "\n";
+  std::cout << "renderer: " << renderer << " (" << backend_label(*backend) << ")\n";
   return failures == 0 && written ? kExitPass : kExitSetup;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/calibrate.hpp"
+#include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 
 namespace sg::cli {
@@ -59,11 +60,12 @@ int run_calibrate(const CalibrateOptions& opt) {
   grader_opts.include_hidden = true;  // a grading file's hidden scenes count too
   grader_opts.cache_dir = fs::path(opt.out) / ".cache";
   Grader grader(sheet.value(), grader_opts);
-  auto renderer = grader.renderer();
-  if (!renderer) {
-    print_diagnostics(renderer.diagnostics());
+  auto backend = grader.backend_info();
+  if (!backend) {
+    print_diagnostics(backend.diagnostics());
     return kExitSetup;
   }
+  const std::string renderer = backend->description() + " (" + backend_label(*backend) + ")";
   if (grader.mistakes_diagnostics().has_errors()) {
     print_diagnostics(grader.mistakes_diagnostics());
     return kExitSetup;
@@ -74,7 +76,7 @@ int run_calibrate(const CalibrateOptions& opt) {
     return calibrate(grader, *alternatives, options);
   }();
   std::string report = "shadergrade calibrate: " + grader.sheet().title + " (" +
-                       display_path(grader.sheet().file) + ")\nrenderer: " + *renderer +
+                       display_path(grader.sheet().file) + ")\nrenderer: " + renderer +
                        (opt.baked ? ", compared with the baked images" : "") + "\n";
   for (const auto& set : options.other_references) {
     report += "alternatives also compared with the references in " + display_path(set.dir) + " (" +

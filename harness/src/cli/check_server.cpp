@@ -16,6 +16,7 @@
 
 #include "check_command.hpp"
 #include "shadergrade/batch.hpp"
+#include "shadergrade/report.hpp"
 
 namespace sg::cli {
 
@@ -27,20 +28,20 @@ void reply(const nlohmann::json& message) {
             << std::flush;
 }
 
-// The renderer's description, from a child: making a GL context here would
+// The backend's description, from a child: making a GL context here would
 // start llvmpipe's threads, and a forked child would get none of them.
-std::optional<std::string> probe_renderer(Grader& grader, double time_limit, std::string& why) {
+std::optional<BackendInfo> probe_backend(Grader& grader, double time_limit, std::string& why) {
   ChildLimits limits;
   limits.wall_seconds = time_limit + 30;
-  const std::string marker = "renderer: ";
+  const std::string marker = "backend: ";
   const ChildOutcome probe = run_forked(
       [&] {
-        auto description = grader.renderer();
-        if (!description) {
-          print_diagnostics(description.diagnostics());
+        auto info = grader.backend_info();
+        if (!info) {
+          print_diagnostics(info.diagnostics());
           return kExitSetup;
         }
-        std::cout << marker << *description << "\n";
+        std::cout << marker << backend_json(*info).dump() << "\n";
         return kExitPass;
       },
       limits);
@@ -50,21 +51,28 @@ std::optional<std::string> probe_renderer(Grader& grader, double time_limit, std
     return std::nullopt;
   }
   const auto end = probe.output.find('\n', at);
-  return probe.output.substr(at + marker.size(), end - at - marker.size());
+  auto json = nlohmann::json::parse(
+      probe.output.substr(at + marker.size(), end - at - marker.size()), nullptr, false);
+  if (json.is_discarded() || !json.is_object()) {
+    why = "no renderer: " + probe.output;
+    return std::nullopt;
+  }
+  return backend_from_json(json);
 }
 
 }  // namespace
 
 int serve_checks(Grader& grader, const CheckRun& defaults) {
   std::string why;
-  const auto renderer = probe_renderer(grader, defaults.time_limit, why);
-  if (!renderer) {
+  const auto backend = probe_backend(grader, defaults.time_limit, why);
+  if (!backend) {
     reply({{"ready", false}, {"error", why}});
     return kExitSetup;
   }
-  grader.assume_renderer(*renderer);
+  grader.assume_backend(*backend);
   grader.preload_references();
-  reply({{"ready", true}, {"renderer", *renderer}});
+  reply(
+      {{"ready", true}, {"renderer", backend->description()}, {"backend", backend_json(*backend)}});
 
   std::string line;
   while (std::getline(std::cin, line)) {

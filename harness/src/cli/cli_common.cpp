@@ -28,6 +28,11 @@ void add_common(CLI::App* app, CommonOptions& common) {
   app->add_option("--sheet", common.sheet, "sheet folder or spec file")->capture_default_str();
   app->add_option("--driver", common.driver, "Mesa Gallium driver: llvmpipe (default) or softpipe")
       ->check(CLI::IsMember({"", "llvmpipe", "softpipe"}));
+  app->add_option("--backend", common.backend,
+                  "how to make the GL context: osmesa, egl, or auto (OSMesa where it works, "
+                  "else EGL)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(backend_names()));
   app->add_option("--threads", common.threads, "threads for the FLIP filters")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
@@ -40,6 +45,7 @@ void add_common(CLI::App* app, CommonOptions& common) {
 GraderOptions grader_options(const CommonOptions& common) {
   GraderOptions options;
   options.backend.gallium_driver = common.driver;
+  options.backend.backend = common.backend;
   options.flip_threads = common.threads;
   return options;
 }

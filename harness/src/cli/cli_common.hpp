@@ -40,6 +40,7 @@ bool use_color(const std::string& mode);
 struct CommonOptions {
   std::string sheet = "exercises/sheet1";
   std::string driver;
+  std::string backend = "auto";
   int threads = 2;
   double time_limit = 60;
 };

@@ -66,6 +66,8 @@ bool prepare_batch(const CommonOptions& common, bool public_only, BatchOptions& 
   options.title = sheet->title;
   options.program = self_path();
   options.task_time_limit = common.time_limit;
+  options.backend = common.backend;
+  options.gallium_driver = common.driver;
   for (const auto& t : sheet->tasks) {
     options.task_ids.push_back(t.id);
     options.task_points[t.id] = t.points;

@@ -310,7 +310,7 @@ Result<Backend*> Grader::backend() {
   if (!backend_tried_) {
     backend_tried_ = true;
     Stopwatch watch(times_.backend_setup);
-    auto created = create_osmesa_backend(options_.backend);
+    auto created = create_backend(options_.backend);
     if (created.ok()) {
       backend_ = std::move(created.value());
     } else {
@@ -344,15 +344,19 @@ void Grader::set_task(const std::string& task_id) {
 }
 
 Result<std::string> Grader::renderer() {
-  if (assumed_renderer_) return *assumed_renderer_;
-  auto b = backend();
-  if (!b) return b.diagnostics();
-  return (*b)->renderer();
+  auto info = backend_info();
+  if (!info) return info.diagnostics();
+  return info->description();
 }
 
-void Grader::assume_renderer(std::string description) {
-  assumed_renderer_ = std::move(description);
+Result<BackendInfo> Grader::backend_info() {
+  if (assumed_backend_) return *assumed_backend_;
+  auto b = backend();
+  if (!b) return b.diagnostics();
+  return (*b)->info();
 }
+
+void Grader::assume_backend(BackendInfo info) { assumed_backend_ = std::move(info); }
 
 void Grader::preload_references() {
   offline_ = true;
@@ -510,9 +514,12 @@ std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
   auto prepared = prepare(scene);
   auto vertex = file_bytes(shader_dir / task.vertex_file);
   auto fragment = file_bytes(shader_dir / task.fragment_file);
-  auto r = renderer();
-  std::string key = std::string(kRenderRevision) + '\n' + (r ? *r : std::string()) + '\n' + vertex +
-                    '\n' + fragment + '\n' + (prepared ? (*prepared)->content_hash : std::string());
+  // The API too: OSMesa and EGL on one driver should draw the same, but a
+  // cached image must not be what makes them look alike.
+  auto info = backend_info();
+  const std::string renderer = info ? info->name + '\n' + info->description() : std::string();
+  std::string key = std::string(kRenderRevision) + '\n' + renderer + '\n' + vertex + '\n' +
+                    fragment + '\n' + (prepared ? (*prepared)->content_hash : std::string());
   return task.id + "-" + scene.id + "-" + hex64(content_hash(key));
 }
 
@@ -831,10 +838,11 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
   }
   if (result.diagnostics.has_errors()) return result;
 
-  if (auto r = renderer(); r) {
-    result.renderer = *r;
+  if (auto info = backend_info(); info) {
+    result.backend = *info;
+    result.renderer = info->description();
   } else {
-    result.diagnostics.append(r.diagnostics());
+    result.diagnostics.append(info.diagnostics());
     return result;
   }
   for (const auto& task : sheet_.tasks) {

@@ -4,11 +4,11 @@
 
 namespace sg::gl {
 
-std::string Functions::load() {
+std::string Functions::load(GetProcAddress get, void* user) {
   std::string missing;
-  // OSMESAproc is void (*)(), which converts to any function pointer type.
-#define SG_GL_LOAD(type, name)                                     \
-  name = reinterpret_cast<type>(OSMesaGetProcAddress("gl" #name)); \
+  // ProcAddress is void (*)(), which converts to any function pointer type.
+#define SG_GL_LOAD(type, name)                          \
+  name = reinterpret_cast<type>(get("gl" #name, user)); \
   if (name == nullptr) missing += std::string(missing.empty() ? "" : ", ") + "gl" #name;
   SG_GL_FUNCTIONS(SG_GL_LOAD)
 #undef SG_GL_LOAD

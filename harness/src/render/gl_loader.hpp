@@ -1,18 +1,45 @@
-// OpenGL entry points beyond GL 1.1, fetched with OSMesaGetProcAddress.
+// Every OpenGL entry point the backend calls, GL 1.1's included, fetched
+// through the context's GetProcAddress (OSMesa's or EGL's).
 //
-// libOSMesa exports only the GL 1.1 functions reliably; everything newer must
-// come through the driver's GetProcAddress, as in any core-profile program.
+// Nothing is linked against a GL library: libOSMesa's exported gl* symbols
+// and glvnd's libOpenGL would clash in one process (the first one linked
+// would win for both contexts), and a machine without OSMesa links nothing
+// for GL 1.1. Both Mesa's OSMesaGetProcAddress and eglGetProcAddress
+// (EGL_KHR_get_all_proc_addresses) return GL 1.1 functions too.
 #pragma once
 
-#include <GL/osmesa.h>  // GL/gl.h, and through it GL/glext.h's PFN... types
+#include <GL/gl.h>     // the GL 1.1 prototypes, only for their types
+#include <GL/glext.h>  // the PFN... types of GL 1.2 and later
 
 #include <string>
 
 namespace sg::gl {
 
-// X(type, name): every function the backend calls beyond GL 1.1. The member
-// is the name without the "gl" prefix, called as gl.CreateShader(...).
+// X(type, name): every function the backend calls. The member is the name
+// without the "gl" prefix, called as gl.CreateShader(...). GL 1.1 has no PFN
+// types in glext.h, so theirs are taken from gl.h's prototypes.
 #define SG_GL_FUNCTIONS(X)                                     \
+  X(decltype(&::glBindTexture), BindTexture)                   \
+  X(decltype(&::glClear), Clear)                               \
+  X(decltype(&::glClearColor), ClearColor)                     \
+  X(decltype(&::glClearDepth), ClearDepth)                     \
+  X(decltype(&::glCullFace), CullFace)                         \
+  X(decltype(&::glDeleteTextures), DeleteTextures)             \
+  X(decltype(&::glDepthFunc), DepthFunc)                       \
+  X(decltype(&::glDisable), Disable)                           \
+  X(decltype(&::glDrawElements), DrawElements)                 \
+  X(decltype(&::glEnable), Enable)                             \
+  X(decltype(&::glFinish), Finish)                             \
+  X(decltype(&::glFrontFace), FrontFace)                       \
+  X(decltype(&::glGenTextures), GenTextures)                   \
+  X(decltype(&::glGetError), GetError)                         \
+  X(decltype(&::glGetIntegerv), GetIntegerv)                   \
+  X(decltype(&::glGetString), GetString)                       \
+  X(decltype(&::glPixelStorei), PixelStorei)                   \
+  X(decltype(&::glReadPixels), ReadPixels)                     \
+  X(decltype(&::glTexImage2D), TexImage2D)                     \
+  X(decltype(&::glTexParameteri), TexParameteri)               \
+  X(decltype(&::glViewport), Viewport)                         \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
   X(PFNGLATTACHSHADERPROC, AttachShader)                       \
   X(PFNGLBINDATTRIBLOCATIONPROC, BindAttribLocation)           \
@@ -62,14 +89,19 @@ namespace sg::gl {
   X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)
 
+// What a context's GetProcAddress returns, cast to the real type.
+using ProcAddress = void (*)();
+using GetProcAddress = ProcAddress (*)(const char* name, void* user);
+
 struct Functions {
 #define SG_GL_DECLARE(type, name) type name = nullptr;
   SG_GL_FUNCTIONS(SG_GL_DECLARE)
 #undef SG_GL_DECLARE
 
-  // Fetches every entry point from the current context's driver. Returns the
-  // names of those it did not get ("glFoo, glBar"), empty when all are there.
-  std::string load();
+  // Fetches every entry point through `get` (called with `user`) while the
+  // context is current. Returns the names of those it did not get
+  // ("glFoo, glBar"), empty when all are there.
+  std::string load(GetProcAddress get, void* user);
 };
 
 // "GL_INVALID_OPERATION" and so on, for messages.

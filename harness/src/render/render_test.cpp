@@ -1,5 +1,6 @@
-// The OSMesa backend against a real Mesa: what the grading depends on (exact
-// colours, orientation, texel rounding, error places, caching).
+// The GL backend against a real Mesa, through OSMesa and through EGL alike:
+// what the grading depends on (exact colours, orientation, texel rounding,
+// error places, caching).
 #include "shadergrade/render.hpp"
 
 #include <gtest/gtest.h>
@@ -10,16 +11,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "render/osmesa_backend.hpp"
+#include "render/gl_backend.hpp"
 
 namespace sg {
 namespace {
 
-using render::OsmesaBackend;
+using render::GlBackend;
 
 const char* kPassVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
@@ -107,19 +109,35 @@ bool default_driver_is_llvmpipe() {
   return driver == nullptr || std::string(driver) == "llvmpipe";
 }
 
-// One backend for the whole suite, as in a grading run.
-class OsmesaTest : public testing::Test {
+render::GlBackend::ContextFactory context_factory(const std::string& api) {
+  return api == "egl" ? render::create_egl_context : render::create_osmesa_context;
+}
+
+Result<std::unique_ptr<Backend>> create_named(const std::string& api,
+                                              const BackendOptions& options = {}) {
+  BackendOptions named = options;
+  named.backend = api;
+  return create_backend(named);
+}
+
+// One backend per API for the whole suite, as in a grading run; every test
+// runs through both.
+class BackendTest : public testing::TestWithParam<std::string> {
  protected:
-  static void SetUpTestSuite() {
-    auto created = OsmesaBackend::create({});
-    ASSERT_TRUE(created.ok()) << created.diagnostics().to_string();
-    backend_ = created.value().release();
-  }
   static void TearDownTestSuite() {
-    delete backend_;
+    for (auto& [api, backend] : backends_) delete backend;
+    backends_.clear();
     backend_ = nullptr;
   }
-  void SetUp() override { ASSERT_NE(backend_, nullptr); }
+  void SetUp() override {
+    GlBackend*& backend = backends_[GetParam()];
+    if (backend == nullptr) {
+      auto created = GlBackend::create({}, context_factory(GetParam()));
+      ASSERT_TRUE(created.ok()) << created.diagnostics().to_string();
+      backend = created.value().release();
+    }
+    backend_ = backend;
+  }
 
   static ProgramId build(const std::string& fragment, const std::string& vertex = kPassVertex) {
     auto program = backend_->build_program(vertex_source(vertex), fragment_source(fragment), {});
@@ -128,12 +146,28 @@ class OsmesaTest : public testing::Test {
     return program.ok() ? program.value() : -1;
   }
 
-  static OsmesaBackend* backend_;
+  static std::map<std::string, GlBackend*> backends_;
+  static GlBackend* backend_;
 };
 
-OsmesaBackend* OsmesaTest::backend_ = nullptr;
+std::map<std::string, GlBackend*> BackendTest::backends_;
+GlBackend* BackendTest::backend_ = nullptr;
 
-TEST_F(OsmesaTest, RendererIsLlvmpipeCoreProfile) {
+INSTANTIATE_TEST_SUITE_P(Apis, BackendTest, testing::Values("osmesa", "egl"),
+                         [](const auto& param) { return param.param; });
+
+TEST_P(BackendTest, InfoNamesTheApiRendererAndDriver) {
+  const BackendInfo info = backend_->info();
+  EXPECT_EQ(info.name, GetParam());
+  EXPECT_FALSE(info.renderer.empty());
+  EXPECT_NE(info.gl_version.find("Core Profile"), std::string::npos) << info.gl_version;
+  EXPECT_EQ(info.driver_version.rfind("Mesa ", 0), 0u) << info.driver_version;
+  EXPECT_NE(info.context.find(GetParam() == "egl" ? "EGL" : "OSMesa"), std::string::npos)
+      << info.context;
+  EXPECT_EQ(backend_->renderer(), info.renderer + "; OpenGL " + info.gl_version);
+}
+
+TEST_P(BackendTest, RendererIsLlvmpipeCoreProfile) {
   const std::string renderer = backend_->renderer();
   EXPECT_NE(renderer.find("Core Profile"), std::string::npos) << renderer;
   EXPECT_NE(renderer.find("Mesa"), std::string::npos) << renderer;
@@ -141,7 +175,7 @@ TEST_F(OsmesaTest, RendererIsLlvmpipeCoreProfile) {
   EXPECT_NE(renderer.find("llvmpipe"), std::string::npos) << renderer;
 }
 
-TEST_F(OsmesaTest, FlatColourFillsTheImageExactly) {
+TEST_P(BackendTest, FlatColourFillsTheImageExactly) {
   const ProgramId program = build(kFlatFragment);
   const Mesh quad = full_screen_quad();
   DrawCall call;
@@ -160,7 +194,7 @@ TEST_F(OsmesaTest, FlatColourFillsTheImageExactly) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, ColoursAreClampedToTheUnitRange) {
+TEST_P(BackendTest, ColoursAreClampedToTheUnitRange) {
   const ProgramId program = build(kFlatFragment);
   const Mesh quad = full_screen_quad();
   DrawCall call;
@@ -173,7 +207,7 @@ TEST_F(OsmesaTest, ColoursAreClampedToTheUnitRange) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, ClearColourShowsWhereNothingIsDrawn) {
+TEST_P(BackendTest, ClearColourShowsWhereNothingIsDrawn) {
   const ProgramId program = build(kFlatFragment);
   const Mesh triangle = upper_left_triangle();
   DrawCall call;
@@ -189,7 +223,7 @@ TEST_F(OsmesaTest, ClearColourShowsWhereNothingIsDrawn) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, RowZeroIsTheTop) {
+TEST_P(BackendTest, RowZeroIsTheTop) {
   const ProgramId program = build(kFlatFragment);
   const Mesh triangle = upper_left_triangle();
   DrawCall call;
@@ -211,7 +245,7 @@ TEST_F(OsmesaTest, RowZeroIsTheTop) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, UndeclaredUniformsAreIgnored) {
+TEST_P(BackendTest, UndeclaredUniformsAreIgnored) {
   const ProgramId program = build(kFlatFragment);
   const Mesh quad = full_screen_quad();
   DrawCall call;
@@ -229,7 +263,7 @@ TEST_F(OsmesaTest, UndeclaredUniformsAreIgnored) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, UniformOfTheWrongTypeIsReportedByName) {
+TEST_P(BackendTest, UniformOfTheWrongTypeIsReportedByName) {
   const ProgramId program = build(kFlatFragment);
   const Mesh quad = full_screen_quad();
   DrawCall call;
@@ -245,7 +279,7 @@ TEST_F(OsmesaTest, UniformOfTheWrongTypeIsReportedByName) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, UniformValuesDoNotLeakIntoTheNextDraw) {
+TEST_P(BackendTest, UniformValuesDoNotLeakIntoTheNextDraw) {
   // The initialiser is the value a draw that does not set uColor must see.
   const ProgramId program = build(R"(#version 330 core
 uniform vec3 uColor = vec3(0.25, 0.5, 1.0);
@@ -268,7 +302,7 @@ void main() { fragColor = vec4(uColor * (1.0 - uScale), 1.0); }
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, TextureTexelsAreRoundedTo8Bits) {
+TEST_P(BackendTest, TextureTexelsAreRoundedTo8Bits) {
   const ProgramId program = build(kTextureFragment);
   const Mesh quad = full_screen_quad();
   const glm::vec3 stored(0.33f, 0.5f, 0.8f);
@@ -294,7 +328,7 @@ TEST_F(OsmesaTest, TextureTexelsAreRoundedTo8Bits) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, TextureRowZeroIsTheTopOfTheImageAtVOne) {
+TEST_P(BackendTest, TextureRowZeroIsTheTopOfTheImageAtVOne) {
   const ProgramId program = build(kTextureFragment);
   const Mesh quad = full_screen_quad();
   Image texture(2, 2);
@@ -314,7 +348,7 @@ TEST_F(OsmesaTest, TextureRowZeroIsTheTopOfTheImageAtVOne) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, MipmapsAreSampledWhenTheTextureIsMinified) {
+TEST_P(BackendTest, MipmapsAreSampledWhenTheTextureIsMinified) {
   // A 40x40 checkerboard drawn 8x8: each pixel centre falls on a texel centre
   // (uv * 40 - 0.5 = 5x + 2), so without mipmaps a pixel is black or white;
   // trilinear filtering reads the small levels, which are grey.
@@ -359,7 +393,7 @@ layout(location = 0) out vec4 fragColor;
 void main() { fragColor = vec4(textureLod(uTexture, vTexCoord, uLod).rgb, 1.0); }
 )";
 
-TEST_F(OsmesaTest, SixteenBitTexturesKeepWhatEightBitsRound) {
+TEST_P(BackendTest, SixteenBitTexturesKeepWhatEightBitsRound) {
   const ProgramId program = build(kAmplifyFragment);
   const Mesh quad = full_screen_quad();
   const float stored = 0.5f + 1.0f / 1024;  // 127.75 in 8 bits, 32831.4 in 16
@@ -384,7 +418,7 @@ TEST_F(OsmesaTest, SixteenBitTexturesKeepWhatEightBitsRound) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, SrgbTexturesAreDecodedWhenSampled) {
+TEST_P(BackendTest, SrgbTexturesAreDecodedWhenSampled) {
   const ProgramId program = build(kTextureFragment);
   const Mesh quad = full_screen_quad();
   Image texture(4, 4, 0.5f);
@@ -408,7 +442,7 @@ TEST_F(OsmesaTest, SrgbTexturesAreDecodedWhenSampled) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, SuppliedMipLevelsAreWhatAMinifiedDrawSamples) {
+TEST_P(BackendTest, SuppliedMipLevelsAreWhatAMinifiedDrawSamples) {
   const ProgramId program = build(kLodFragment);
   const Mesh quad = full_screen_quad();
   const Image base(8, 8, 0.0f);  // black; each level below has its own colour
@@ -461,7 +495,7 @@ TEST_F(OsmesaTest, SuppliedMipLevelsAreWhatAMinifiedDrawSamples) {
   backend_->release_program(plain);
 }
 
-TEST_F(OsmesaTest, AWrongMipLevelSizeIsAClearError) {
+TEST_P(BackendTest, AWrongMipLevelSizeIsAClearError) {
   const ProgramId program = build(kTextureFragment);
   const Mesh quad = full_screen_quad();
   const Image base(8, 6, 0.5f);
@@ -491,7 +525,7 @@ TEST_F(OsmesaTest, AWrongMipLevelSizeIsAClearError) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, TexturesAndMeshesAreUploadedOncePerContent) {
+TEST_P(BackendTest, TexturesAndMeshesAreUploadedOncePerContent) {
   const ProgramId program = build(kTextureFragment);
   Mesh quad = full_screen_quad();
   // Contents no other test uses, so that earlier draws have not cached them.
@@ -501,7 +535,7 @@ TEST_F(OsmesaTest, TexturesAndMeshesAreUploadedOncePerContent) {
   call.mesh = &quad;
   call.width = call.height = 8;
   call.textures = {{0, &texture, true, true}};
-  const OsmesaBackend::Stats before = backend_->stats();
+  const GlBackend::Stats before = backend_->stats();
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(backend_->draw(program, call).ok());
   EXPECT_EQ(backend_->stats().mesh_uploads, before.mesh_uploads + 1);
   EXPECT_EQ(backend_->stats().texture_uploads, before.texture_uploads + 1);
@@ -519,7 +553,7 @@ TEST_F(OsmesaTest, TexturesAndMeshesAreUploadedOncePerContent) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, RebuildingTheSameSourcesReusesTheLinkedProgram) {
+TEST_P(BackendTest, RebuildingTheSameSourcesReusesTheLinkedProgram) {
   // Mesa warns that x is used uninitialised, but only when its shader cache
   // is cold: driver warnings are not reported, so the result is the same
   // either way.
@@ -530,7 +564,7 @@ void main() { float x; fragColor = vec4(uColor, 1.0) + vec4(x * 0.0); }
 )";
   const auto vs = vertex_source(kPassVertex, "test/reuse.vert");
   const auto fs = fragment_source(fragment, "test/reuse.frag");
-  const OsmesaBackend::Stats before = backend_->stats();
+  const GlBackend::Stats before = backend_->stats();
   Result<ProgramId> first = backend_->build_program(vs, fs, {});
   ASSERT_TRUE(first.ok()) << first.diagnostics().to_string();
   EXPECT_TRUE(first.diagnostics().empty()) << first.diagnostics().to_string();
@@ -568,7 +602,7 @@ void main() { float x; fragColor = vec4(uColor, 1.0) + vec4(x * 0.0); }
   backend_->release_program(*other);
 }
 
-TEST_F(OsmesaTest, CompileErrorsCarryTheFileAndLine) {
+TEST_P(BackendTest, CompileErrorsCarryTheFileAndLine) {
   const std::string fragment =
       "#version 330 core\n"                         // 1
       "layout(location = 0) out vec4 fragColor;\n"  // 2
@@ -606,7 +640,7 @@ TEST_F(OsmesaTest, CompileErrorsCarryTheFileAndLine) {
   EXPECT_TRUE(fragment_seen) << program.diagnostics().to_string();
 }
 
-TEST_F(OsmesaTest, LinkErrorsAreReported) {
+TEST_P(BackendTest, LinkErrorsAreReported) {
   const Result<ProgramId> program =
       backend_->build_program(vertex_source(kPassVertex),
                               fragment_source(R"(#version 330 core
@@ -623,7 +657,7 @@ void main() { fragColor = vec4(shade(), 1.0); }
   EXPECT_NE(d.message.find("shade"), std::string::npos) << d.to_string();
 }
 
-TEST_F(OsmesaTest, AttributesWithoutLayoutAreBoundByName) {
+TEST_P(BackendTest, AttributesWithoutLayoutAreBoundByName) {
   const std::string vertex = R"(#version 330 core
 in vec2 texcoord;
 in vec3 position;
@@ -651,7 +685,7 @@ void main() { fragColor = vec4(vTexCoord, 0.0, 1.0); }
   backend_->release_program(*program);
 }
 
-TEST_F(OsmesaTest, DepthTestKeepsTheNearerSurface) {
+TEST_P(BackendTest, DepthTestKeepsTheNearerSurface) {
   const ProgramId program = build(kNormalFragment);
   Mesh two;
   // Near red quad first, far green quad second, overlapping in the middle.
@@ -672,7 +706,7 @@ TEST_F(OsmesaTest, DepthTestKeepsTheNearerSurface) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, BackFaceCullingIsOptional) {
+TEST_P(BackendTest, BackFaceCullingIsOptional) {
   const ProgramId program = build(kFlatFragment);
   Mesh clockwise = full_screen_quad();
   clockwise.indices = {0, 2, 1, 0, 3, 2};
@@ -690,7 +724,7 @@ TEST_F(OsmesaTest, BackFaceCullingIsOptional) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, DrawsAtDifferentSizes) {
+TEST_P(BackendTest, DrawsAtDifferentSizes) {
   const ProgramId program = build(kFlatFragment);
   const Mesh triangle = upper_left_triangle();
   DrawCall call;
@@ -723,7 +757,7 @@ TEST_F(OsmesaTest, DrawsAtDifferentSizes) {
   backend_->release_program(program);
 }
 
-TEST_F(OsmesaTest, BadCallsAreDiagnosedNotDrawn) {
+TEST_P(BackendTest, BadCallsAreDiagnosedNotDrawn) {
   const ProgramId program = build(kFlatFragment);
   const Mesh quad = full_screen_quad();
   DrawCall call;
@@ -755,8 +789,8 @@ TEST_F(OsmesaTest, BadCallsAreDiagnosedNotDrawn) {
   EXPECT_FALSE(backend_->draw(program, call).ok());  // released
 }
 
-TEST_F(OsmesaTest, TwoBackendsInOneProcessEachUseTheirOwnContext) {
-  auto second = create_osmesa_backend({});
+TEST_P(BackendTest, TwoBackendsInOneProcessEachUseTheirOwnContext) {
+  auto second = create_named(GetParam());
   ASSERT_TRUE(second.ok()) << second.diagnostics().to_string();
   const Mesh quad = full_screen_quad();
   const ProgramId mine = build(kFlatFragment);
@@ -778,13 +812,13 @@ TEST_F(OsmesaTest, TwoBackendsInOneProcessEachUseTheirOwnContext) {
   backend_->release_program(mine);
 }
 
-TEST_F(OsmesaTest, AnotherDriverAfterTheFirstContextIsAClearError) {
+TEST_P(BackendTest, AnotherDriverAfterTheFirstContextIsAClearError) {
   if (!default_driver_is_llvmpipe()) GTEST_SKIP() << "GALLIUM_DRIVER is set in the environment";
   const char* before = std::getenv("GALLIUM_DRIVER");
   const std::string saved = before ? before : "";
-  OsmesaOptions options;
+  BackendOptions options;
   options.gallium_driver = "softpipe";
-  auto other = create_osmesa_backend(options);
+  auto other = create_named(GetParam(), options);
   if (saved.empty()) {
     unsetenv("GALLIUM_DRIVER");
   } else {
@@ -795,30 +829,48 @@ TEST_F(OsmesaTest, AnotherDriverAfterTheFirstContextIsAClearError) {
       << other.diagnostics().to_string();
 }
 
-TEST(OsmesaOptions, UnknownDriverIsAnErrorNotACrash) {
-  // Mesa itself would crash on this name; the backend refuses it first.
-  OsmesaOptions options;
+// Tests that make their own backends (no shared one).
+class ApiTest : public testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P(Apis, ApiTest, testing::Values("osmesa", "egl"),
+                         [](const auto& param) { return param.param; });
+
+TEST_P(ApiTest, UnknownDriverIsAnErrorNotACrash) {
+  // Mesa's OSMesa would crash on this name; the backend refuses it first.
+  BackendOptions options;
   options.gallium_driver = "nosuchpipe";
-  auto backend = create_osmesa_backend(options);
+  auto backend = create_named(GetParam(), options);
   ASSERT_FALSE(backend.ok());
   EXPECT_NE(backend.diagnostics().to_string().find("nosuchpipe"), std::string::npos);
 }
 
-TEST(OsmesaOptions, CoreProfileBelow33IsRaisedTo33) {
-  OsmesaOptions options;
+TEST_P(ApiTest, CoreProfileBelow33IsRaisedTo33) {
+  BackendOptions options;
   options.gl_major = 2;
   options.gl_minor = 1;
-  auto backend = create_osmesa_backend(options);
+  auto backend = create_named(GetParam(), options);
   ASSERT_TRUE(backend.ok()) << backend.diagnostics().to_string();
   EXPECT_FALSE(backend.diagnostics().has_errors());
   EXPECT_NE((*backend)->renderer().find("Core Profile"), std::string::npos);
 }
 
+TEST(CreateBackend, AutoTakesOsmesaWhereItIsBuiltAndUnknownNamesAreErrors) {
+  auto automatic = create_backend({});
+  ASSERT_TRUE(automatic.ok()) << automatic.diagnostics().to_string();
+  EXPECT_EQ((*automatic)->info().name, render::osmesa_built() ? "osmesa" : "egl");
+  BackendOptions options;
+  options.backend = "vulkan";
+  auto unknown = create_backend(options);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.diagnostics().to_string().find("use auto, osmesa or egl"), std::string::npos)
+      << unknown.diagnostics().to_string();
+}
+
 // What the softpipe child process checks; its exit code says what failed.
-[[noreturn]] void render_with_softpipe() {
-  OsmesaOptions options;
+[[noreturn]] void render_with_softpipe(const std::string& api) {
+  BackendOptions options;
   options.gallium_driver = "softpipe";
-  auto backend = create_osmesa_backend(options);
+  auto backend = create_named(api, options);
   if (!backend.ok()) {
     std::fprintf(stderr, "%s", backend.diagnostics().to_string().c_str());
     std::exit(2);
@@ -841,9 +893,9 @@ TEST(OsmesaOptions, CoreProfileBelow33IsRaisedTo33) {
 // Mesa picks its driver once per process, so softpipe runs in a child: the
 // threadsafe death-test style re-executes this binary for just this test,
 // with no llvmpipe context created before.
-TEST(OsmesaSoftpipe, RendersInItsOwnProcess) {
+TEST_P(ApiTest, SoftpipeRendersInItsOwnProcess) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(render_with_softpipe(), testing::ExitedWithCode(0), "renderer: softpipe");
+  EXPECT_EXIT(render_with_softpipe(GetParam()), testing::ExitedWithCode(0), "renderer: softpipe");
 }
 
 // Process CPU time (all threads) in ms: steadier than wall time on a loaded machine.
@@ -858,9 +910,10 @@ double cpu_ms() {
 
 // Timings for the report, printed, not asserted (they depend on the machine).
 // Run alone so that the context is the process's first:
-//   sg_render_tests --gtest_also_run_disabled_tests --gtest_filter='*Timing*'
-// and with MESA_SHADER_CACHE_DISABLE=true for a cold Mesa shader cache.
-TEST(OsmesaTiming, DISABLED_ContextProgramAndDraw) {
+//   sg_render_tests --gtest_also_run_disabled_tests --gtest_filter='*Timing*osmesa'
+// (or *egl), and with MESA_SHADER_CACHE_DISABLE=true for a cold Mesa shader
+// cache.
+TEST_P(ApiTest, DISABLED_TimingOfContextProgramAndDraw) {
   using Clock = std::chrono::steady_clock;
   struct Span {
     Clock::time_point wall = Clock::now();
@@ -875,7 +928,7 @@ TEST(OsmesaTiming, DISABLED_ContextProgramAndDraw) {
   };
 
   Span span;
-  auto created = create_osmesa_backend({});
+  auto created = create_named(GetParam());
   const std::string context_time = span.done();
   ASSERT_TRUE(created.ok()) << created.diagnostics().to_string();
   Backend& backend = **created;

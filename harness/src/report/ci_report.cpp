@@ -118,8 +118,23 @@ std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const I
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"shadergrade\" tests=\""
       << tests << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n"
       << "  <testsuite name=\"" << xml(result.sheet_id) << "\" tests=\"" << tests
-      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n"
-      << cases.str() << "  </testsuite>\n</testsuites>\n";
+      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
+  // What rendered, as JUnit's testsuite properties.
+  if (!result.renderer.empty()) {
+    out << "    <properties>\n"
+        << "      <property name=\"renderer\" value=\"" << xml(result.renderer) << "\"/>\n";
+    const std::pair<const char*, const std::string*> fields[] = {
+        {"backend", &result.backend.name},
+        {"gl_version", &result.backend.gl_version},
+        {"driver_version", &result.backend.driver_version},
+        {"context", &result.backend.context}};
+    for (const auto& [name, value] : fields) {
+      if (value->empty()) continue;
+      out << "      <property name=\"" << name << "\" value=\"" << xml(*value) << "\"/>\n";
+    }
+    out << "    </properties>\n";
+  }
+  out << cases.str() << "  </testsuite>\n</testsuites>\n";
   return out.str();
 }
 

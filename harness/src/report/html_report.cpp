@@ -131,7 +131,8 @@ class SourceLines {
     const auto& lines = it->second;
     if (line > static_cast<int>(lines.size())) return "";
     std::string out = "<pre class=source>";
-    for (int n = std::max(1, line - 2); n <= std::min(static_cast<int>(lines.size()), line + 2); ++n) {
+    for (int n = std::max(1, line - 2); n <= std::min(static_cast<int>(lines.size()), line + 2);
+         ++n) {
       std::string text = lines[static_cast<std::size_t>(n - 1)];
       if (text.size() > 300) text = text.substr(0, 300) + " ...";  // a generated monster line
       out += std::string(n == line ? "<mark>" : "<span>") + "<b>" + std::to_string(n) + "</b>" +
@@ -304,7 +305,16 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
   style.replace(style.find("LEGEND"), 6, legend_gradient());
   out << style << "</style></head>\n<body>\n";
   out << "<h1>" << esc(sheet.title) << "</h1>\n<p class=meta>" << esc(result.student_dir);
-  if (!result.renderer.empty()) out << " &middot; " << esc(result.renderer);
+  if (!result.renderer.empty()) {
+    out << " &middot; <span class=renderer";
+    if (!result.backend.name.empty()) {
+      out << " data-backend=\"" << esc(result.backend.name) << "\" data-driver-version=\""
+          << esc(result.backend.driver_version) << "\"";
+    }
+    out << ">" << esc(result.renderer);
+    if (!result.backend.name.empty()) out << " (" << esc(backend_label(result.backend)) << ")";
+    out << "</span>";
+  }
   out << "</p>\n<p class=total>" << words.total << ": " << score << " " << words.points;
   if (result.all_passed()) out << " &middot; " << words.every_task_passes;
   out << "</p>\n";

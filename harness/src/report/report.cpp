@@ -226,7 +226,11 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
   std::ostringstream out;
   out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id
       << "), student folder " << result.student_dir << "\n";
-  if (!result.renderer.empty()) out << "renderer: " << result.renderer << "\n";
+  if (!result.renderer.empty()) {
+    out << "renderer: " << result.renderer;
+    if (!result.backend.name.empty()) out << " (" << backend_label(result.backend) << ")";
+    out << "\n";
+  }
   for (const auto& d : result.diagnostics) out << d.to_string() << "\n";
   out << "\n";
 
@@ -327,10 +331,48 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
   std::ostringstream summary;
   for (const auto& d : result.diagnostics) summary << d.to_string() << "\n";
   summary << "Total " << points(result.score()) << " / " << points(result.max_score());
+  if (!result.renderer.empty()) {
+    summary << "\nRendered by " << result.renderer;
+    if (!result.backend.name.empty()) summary << " (" << backend_label(result.backend) << ")";
+  }
   return {
-      {"score", result.score()},        {"output", summary.str()}, {"visibility", "visible"},
-      {"stdout_visibility", "visible"}, {"tests", tests},
+      {"score", result.score()},
+      {"output", summary.str()},
+      {"visibility", "visible"},
+      {"stdout_visibility", "visible"},
+      {"tests", tests},
+      // Gradescope keeps extra_data with the submission, unshown.
+      {"extra_data", {{"renderer", result.renderer}, {"backend", backend_json(result.backend)}}},
   };
+}
+
+nlohmann::json backend_json(const BackendInfo& info) {
+  return {{"name", info.name},
+          {"renderer", info.renderer},
+          {"gl_version", info.gl_version},
+          {"driver_version", info.driver_version},
+          {"vendor", info.vendor},
+          {"context", info.context}};
+}
+
+BackendInfo backend_from_json(const nlohmann::json& json) {
+  BackendInfo info;
+  auto field = [&json](const char* name) {
+    auto it = json.find(name);
+    return it != json.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  info.name = field("name");
+  info.renderer = field("renderer");
+  info.gl_version = field("gl_version");
+  info.driver_version = field("driver_version");
+  info.vendor = field("vendor");
+  info.context = field("context");
+  return info;
+}
+
+std::string backend_label(const BackendInfo& info) {
+  if (info.name.empty()) return {};
+  return info.name + (info.context.empty() ? "" : ": " + info.context);
 }
 
 nlohmann::json check_result_json(const CheckResult& result) {
@@ -360,13 +402,10 @@ nlohmann::json check_result_json(const CheckResult& result) {
   }
   nlohmann::json messages = nlohmann::json::array();
   for (const auto& d : result.diagnostics) messages.push_back(d.to_string());
-  return {{"sheet", result.sheet_id},
-          {"sheet_version", result.sheet_version},
-          {"renderer", result.renderer},
-          {"score", result.score()},
-          {"max_score", result.max_score()},
-          {"messages", messages},
-          {"tasks", tasks}};
+  return {{"sheet", result.sheet_id},    {"sheet_version", result.sheet_version},
+          {"renderer", result.renderer}, {"backend", backend_json(result.backend)},
+          {"score", result.score()},     {"max_score", result.max_score()},
+          {"messages", messages},        {"tasks", tasks}};
 }
 
 }  // namespace sg

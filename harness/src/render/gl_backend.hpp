@@ -1,5 +1,6 @@
-// The OSMesa backend behind sg::Backend. Declared here, rather than only in
-// the .cpp, so that the tests can check what it caches through stats().
+// The OpenGL backend behind sg::Backend, on an OSMesa or EGL context (see
+// gl_context.hpp). Declared here, rather than only in the .cpp, so that the
+// tests can check what it caches through stats().
 #pragma once
 
 #include <cstdint>
@@ -9,12 +10,13 @@
 #include <utility>
 #include <vector>
 
+#include "render/gl_context.hpp"
 #include "render/gl_loader.hpp"
 #include "shadergrade/render.hpp"
 
 namespace sg::render {
 
-class OsmesaBackend final : public Backend {
+class GlBackend final : public Backend {
  public:
   // What the backend did, counted since creation: the tests use these to see
   // that caches hit and miss when they should.
@@ -28,13 +30,18 @@ class OsmesaBackend final : public Backend {
     int program_reuses = 0;  // builds answered with an already linked program
   };
 
-  static Result<std::unique_ptr<OsmesaBackend>> create(const OsmesaOptions& options);
+  using ContextFactory = Result<std::unique_ptr<GlContext>> (*)(const ContextRequest&);
 
-  OsmesaBackend(const OsmesaBackend&) = delete;
-  OsmesaBackend& operator=(const OsmesaBackend&) = delete;
-  ~OsmesaBackend() override;
+  // A backend on a context that `create_context` makes (create_osmesa_context
+  // or create_egl_context); options.backend is not looked at.
+  static Result<std::unique_ptr<GlBackend>> create(const BackendOptions& options,
+                                                   ContextFactory create_context);
 
-  std::string renderer() const override { return renderer_; }
+  GlBackend(const GlBackend&) = delete;
+  GlBackend& operator=(const GlBackend&) = delete;
+  ~GlBackend() override;
+
+  BackendInfo info() const override { return info_; }
   Result<ProgramId> build_program(const ShaderSource& vertex, const ShaderSource& fragment,
                                   const ProgramBindings& bindings) override;
   void release_program(ProgramId program) override;
@@ -84,7 +91,7 @@ class OsmesaBackend final : public Backend {
     std::uint64_t last_used = 0;
   };
 
-  OsmesaBackend() = default;
+  GlBackend() = default;
 
   bool make_current();
   Diagnostics drain_errors(const std::string& what);
@@ -104,13 +111,8 @@ class OsmesaBackend final : public Backend {
   void set_uniform(GLint location, std::size_t kind, const float* floats, GLint integer);
   void set_uniform(Program& program, GLint location, const UniformValue& value);
 
-  OSMesaContext context_ = nullptr;
-  // The buffer OSMesa calls the default framebuffer. Nothing is drawn into it
-  // (scenes go to the FBO) but MakeCurrent needs one; it lives as long as
-  // the context.
-  std::vector<unsigned char> dummy_buffer_;
   gl::Functions gl_;
-  std::string renderer_;
+  BackendInfo info_;
 
   GLint max_renderbuffer_size_ = 0;
   GLint max_viewport_[2] = {0, 0};
@@ -132,6 +134,9 @@ class OsmesaBackend final : public Backend {
   std::vector<unsigned char> texels_;
   std::vector<std::uint16_t> texels16_;
   Stats stats_;
+  // Last, so that the GL objects above are deleted (by the destructor) while
+  // the context still exists.
+  std::unique_ptr<GlContext> context_;
 };
 
 }  // namespace sg::render

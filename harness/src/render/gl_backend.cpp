@@ -1,5 +1,6 @@
-// OSMesa backend: a headless core-profile context, scenes drawn into an
-// RGBA32F framebuffer object and read back as floats.
+// The OpenGL backend: scenes drawn into an RGBA32F framebuffer object of a
+// headless core-profile context and read back as floats. The context comes
+// from OSMesa or EGL (gl_context.hpp); everything else is the same GL.
 //
 // One context per backend, made current on every call (another backend in the
 // process may have taken over). What is uploaded is cached by content (XXH64
@@ -9,12 +10,15 @@
 // (uniform values, bound textures) is reset, so that an image never depends
 // on which scenes were drawn before it.
 //
-// Environment knobs Mesa reads (the harness sets only the first):
+// Environment knobs Mesa reads (the harness sets only the first two):
 //   GALLIUM_DRIVER          "llvmpipe" (default) or "softpipe". Read once, when
 //                           the first context of the process creates Mesa's
-//                           screen; OsmesaOptions::gallium_driver sets it just
+//                           screen (once for OSMesa, once for EGL);
+//                           BackendOptions::gallium_driver sets it just
 //                           before that, and a later backend asking for another
 //                           driver fails rather than silently using the first.
+//   LIBGL_ALWAYS_SOFTWARE   set with a Gallium driver for EGL, which would use
+//                           a GPU's driver otherwise.
 //   LP_NATIVE_VECTOR_WIDTH  llvmpipe's SIMD width in bits (128 or 256); it shows
 //                           in renderer() ("256 bits"), which is recorded with
 //                           baked images. Users may set it to match a machine.
@@ -27,7 +31,7 @@
 // that loops forever hangs glFinish, and process isolation above this layer
 // deals with that.
 
-#include "render/osmesa_backend.hpp"
+#include "render/gl_backend.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,18 +42,12 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <variant>
 
+#include "render/gl_context.hpp"
 #include "render/info_log.hpp"
 #include "render/mipmaps.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg {
-
-Result<std::unique_ptr<Backend>> create_osmesa_backend(const OsmesaOptions& options) {
-  auto backend = render::OsmesaBackend::create(options);
-  if (!backend.ok()) return std::move(backend.diagnostics());
-  std::unique_ptr<Backend> base = std::move(backend.value());
-  return Result<std::unique_ptr<Backend>>(std::move(base), std::move(backend.diagnostics()));
-}
 
 namespace render {
 
@@ -60,8 +58,6 @@ namespace {
 constexpr std::size_t kMaxCachedMeshes = 64;
 constexpr std::size_t kMaxCachedTextures = 64;
 constexpr std::size_t kMaxIdlePrograms = 16;  // released, kept for a rebuild
-
-constexpr int kDummySize = 16;
 
 static_assert(sizeof(Vertex) == 8 * sizeof(float), "Vertex is uploaded as 8 packed floats");
 
@@ -268,93 +264,68 @@ void evict_least_recent(std::vector<Entry>& entries, std::size_t max_entries,
 
 }  // namespace
 
-Result<std::unique_ptr<OsmesaBackend>> OsmesaBackend::create(const OsmesaOptions& options) {
+Result<std::unique_ptr<GlBackend>> GlBackend::create(const BackendOptions& options,
+                                                     ContextFactory create_context) {
   Diagnostics notes;
-  int major = options.gl_major, minor = options.gl_minor;
-  if (major < 3 || (major == 3 && minor < 3)) {
+  ContextRequest request;
+  request.gl_major = options.gl_major;
+  request.gl_minor = options.gl_minor;
+  request.gallium_driver = options.gallium_driver;
+  if (request.gl_major < 3 || (request.gl_major == 3 && request.gl_minor < 3)) {
     // Core profiles start at 3.2 and the sheets are written for 3.3.
     notes.note({}, 0,
-               "OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+               "OpenGL " + std::to_string(request.gl_major) + "." +
+                   std::to_string(request.gl_minor) +
                    " requested; using 3.3, the lowest version the harness supports");
-    major = 3;
-    minor = 3;
+    request.gl_major = 3;
+    request.gl_minor = 3;
   }
+  auto context = create_context(request);
+  if (!context.ok()) return std::move(context.diagnostics());
 
-  // Mesa 22.3's OSMesa crashes (instead of failing) on a driver name it does
-  // not know, so only the two software drivers it has are let through, from
-  // the options or from the environment.
-  const char* environment_driver = std::getenv("GALLIUM_DRIVER");
-  const std::string driver = !options.gallium_driver.empty()
-                                 ? options.gallium_driver
-                                 : (environment_driver ? environment_driver : "");
-  if (!driver.empty() && driver != "llvmpipe" && driver != "softpipe") {
-    return single_error({}, 0,
-                        "unknown Gallium driver '" + driver + "'" +
-                            (options.gallium_driver.empty() ? " (from GALLIUM_DRIVER)" : "") +
-                            ": OSMesa offers llvmpipe and softpipe");
-  }
-  if (!options.gallium_driver.empty()) {
-    // Must happen before Mesa creates its screen, i.e. before the first context.
-    setenv("GALLIUM_DRIVER", options.gallium_driver.c_str(), 1);
-  }
-
-  const int attributes[] = {OSMESA_FORMAT,
-                            OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS,
-                            0,  // depth lives in the FBO
-                            OSMESA_STENCIL_BITS,
-                            0,
-                            OSMESA_ACCUM_BITS,
-                            0,
-                            OSMESA_PROFILE,
-                            OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION,
-                            major,
-                            OSMESA_CONTEXT_MINOR_VERSION,
-                            minor,
-                            0};
-  std::unique_ptr<OsmesaBackend> backend(new OsmesaBackend());
-  const std::string wanted =
-      "OpenGL " + std::to_string(major) + "." + std::to_string(minor) + " core profile context";
-  const std::string driver_text = options.gallium_driver.empty()
-                                      ? std::string("Mesa's default driver")
-                                      : "GALLIUM_DRIVER=" + options.gallium_driver;
-  backend->context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (backend->context_ == nullptr) {
-    return single_error({}, 0,
-                        "OSMesa could not create an " + wanted + " with " + driver_text +
-                            " (softpipe offers at most 3.3, llvmpipe 4.5)");
-  }
-  backend->dummy_buffer_.assign(static_cast<std::size_t>(kDummySize) * kDummySize * 4, 0);
-  if (!backend->make_current()) {
-    return single_error({}, 0, "OSMesaMakeCurrent failed for a new " + wanted);
-  }
-
-  const std::string missing = backend->gl_.load();
+  std::unique_ptr<GlBackend> backend(new GlBackend());
+  backend->context_ = std::move(context.value());
+  const std::string wanted = "OpenGL " + std::to_string(request.gl_major) + "." +
+                             std::to_string(request.gl_minor) + " core profile context";
+  const std::string missing = backend->gl_.load(
+      [](const char* name, void* user) {
+        return static_cast<GlContext*>(user)->get_proc_address(name);
+      },
+      backend->context_.get());
   if (!missing.empty()) {
     return single_error(
         {}, 0, "the OpenGL driver does not provide " + missing + "; an " + wanted + " needs them");
   }
 
-  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  backend->renderer_ = std::string(renderer ? renderer : "unknown renderer") + "; OpenGL " +
-                       (version ? version : "unknown version");
+  const gl::Functions& gl = backend->gl_;
+  auto text = [&gl](GLenum name, const char* otherwise) {
+    const auto* value = reinterpret_cast<const char*>(gl.GetString(name));
+    return std::string(value ? value : otherwise);
+  };
+  BackendInfo& info = backend->info_;
+  info.name = backend->context_->api();
+  info.context = backend->context_->description();
+  info.renderer = text(GL_RENDERER, "unknown renderer");
+  info.gl_version = text(GL_VERSION, "unknown version");
+  info.vendor = text(GL_VENDOR, "unknown vendor");
+  // "4.5 (Core Profile) Mesa 22.3.6": the driver's own version follows the
+  // GL version and its profile.
+  const std::size_t mesa = info.gl_version.find("Mesa ");
+  info.driver_version = mesa != std::string::npos ? info.gl_version.substr(mesa) : info.gl_version;
   if (!options.gallium_driver.empty() &&
-      (renderer == nullptr || std::strstr(renderer, options.gallium_driver.c_str()) == nullptr)) {
-    return single_error(
-        {}, 0,
-        "GALLIUM_DRIVER=" + options.gallium_driver + " was requested but the context " + "uses '" +
-            backend->renderer_ + "': Mesa reads GALLIUM_DRIVER only " +
-            "once per process, before its first context, so use one driver per " + "process");
+      info.renderer.find(options.gallium_driver) == std::string::npos) {
+    return single_error({}, 0,
+                        "GALLIUM_DRIVER=" + options.gallium_driver + " was requested but the " +
+                            info.name + " context uses '" + info.description() +
+                            "': Mesa reads GALLIUM_DRIVER only once per process, before its " +
+                            "first context, so use one driver per process");
   }
 
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &backend->max_renderbuffer_size_);
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, backend->max_viewport_);
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &backend->max_texture_size_);
-  glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &backend->max_texture_units_);
+  gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &backend->max_renderbuffer_size_);
+  gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, backend->max_viewport_);
+  gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &backend->max_texture_size_);
+  gl.GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &backend->max_texture_units_);
 
-  const gl::Functions& gl = backend->gl_;
   gl.GenFramebuffers(1, &backend->framebuffer_);
   gl.GenRenderbuffers(1, &backend->color_buffer_);
   gl.GenRenderbuffers(1, &backend->depth_buffer_);
@@ -371,19 +342,19 @@ Result<std::unique_ptr<OsmesaBackend>> OsmesaBackend::create(const OsmesaOptions
     }
   }
   // Fixed state, set once: no draw changes it.
-  glDisable(GL_DITHER);
-  glDepthFunc(GL_LESS);
-  glFrontFace(GL_CCW);
-  glCullFace(GL_BACK);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RGB8 rows are not 4-byte multiples
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.Disable(GL_DITHER);
+  gl.DepthFunc(GL_LESS);
+  gl.FrontFace(GL_CCW);
+  gl.CullFace(GL_BACK);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RGB8 rows are not 4-byte multiples
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
 
   Diagnostics errors = backend->drain_errors("setting up the context");
   if (errors.has_errors()) return errors;
-  return Result<std::unique_ptr<OsmesaBackend>>(std::move(backend), std::move(notes));
+  return Result<std::unique_ptr<GlBackend>>(std::move(backend), std::move(notes));
 }
 
-OsmesaBackend::~OsmesaBackend() {
+GlBackend::~GlBackend() {
   if (context_ == nullptr) return;
   if (make_current() && gl_.DeleteProgram != nullptr) {
     for (const auto& program : programs_) gl_.DeleteProgram(program->id);
@@ -392,37 +363,32 @@ OsmesaBackend::~OsmesaBackend() {
       gl_.DeleteBuffers(1, &entry.vertex_buffer);
       gl_.DeleteBuffers(1, &entry.index_buffer);
     }
-    for (TextureEntry& entry : textures_) glDeleteTextures(1, &entry.texture);
+    for (TextureEntry& entry : textures_) gl_.DeleteTextures(1, &entry.texture);
     gl_.DeleteSamplers(4, samplers_);
     gl_.DeleteFramebuffers(1, &framebuffer_);
     gl_.DeleteRenderbuffers(1, &color_buffer_);
     gl_.DeleteRenderbuffers(1, &depth_buffer_);
   }
-  OSMesaDestroyContext(context_);
+  // context_ is destroyed after this, as the last member.
 }
 
-bool OsmesaBackend::make_current() {
-  // Another backend in the process may have made its own context current.
-  if (OSMesaGetCurrentContext() == context_) return true;
-  return OSMesaMakeCurrent(context_, dummy_buffer_.data(), GL_UNSIGNED_BYTE, kDummySize,
-                           kDummySize) == GL_TRUE;
-}
+bool GlBackend::make_current() { return context_->make_current(); }
 
-Diagnostics OsmesaBackend::drain_errors(const std::string& what) {
+Diagnostics GlBackend::drain_errors(const std::string& what) {
   Diagnostics diagnostics;
   // GL keeps one flag per error kind: a few calls empty the queue.
   for (int i = 0; i < 8; ++i) {
-    const GLenum error = glGetError();
+    const GLenum error = gl_.GetError();
     if (error == GL_NO_ERROR) break;
     diagnostics.error({}, 0, "OpenGL reported " + gl::error_name(error) + " while " + what);
   }
   return diagnostics;
 }
 
-Result<ProgramId> OsmesaBackend::build_program(const ShaderSource& vertex,
-                                               const ShaderSource& fragment,
-                                               const ProgramBindings& bindings) {
-  if (!make_current()) return single_error({}, 0, "OSMesaMakeCurrent failed");
+Result<ProgramId> GlBackend::build_program(const ShaderSource& vertex, const ShaderSource& fragment,
+                                           const ProgramBindings& bindings) {
+  if (!make_current())
+    return single_error({}, 0, "making the " + info_.name + " context current failed");
   drain_errors("an earlier call");  // already reported there
 
   std::string key;
@@ -554,7 +520,7 @@ Result<ProgramId> OsmesaBackend::build_program(const ShaderSource& vertex,
 
 // The program stays linked while idle: building the same sources again (the
 // pipeline builds a task's program per run) then costs nothing.
-void OsmesaBackend::release_program(ProgramId program) {
+void GlBackend::release_program(ProgramId program) {
   auto it = handles_.find(program);
   if (it == handles_.end()) return;
   Program* released = it->second;
@@ -562,7 +528,7 @@ void OsmesaBackend::release_program(ProgramId program) {
   if (--released->handles == 0) released->idle_since = ++tick_;
 }
 
-Diagnostics OsmesaBackend::ensure_target(int width, int height) {
+Diagnostics GlBackend::ensure_target(int width, int height) {
   Diagnostics diagnostics;
   if (width == target_width_ && height == target_height_) return diagnostics;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
@@ -597,7 +563,7 @@ Diagnostics OsmesaBackend::ensure_target(int width, int height) {
   return diagnostics;
 }
 
-OsmesaBackend::MeshEntry* OsmesaBackend::upload_mesh(const Mesh& mesh, Diagnostics& diagnostics) {
+GlBackend::MeshEntry* GlBackend::upload_mesh(const Mesh& mesh, Diagnostics& diagnostics) {
   // Keyed by content, not by address: a scene's Mesh may be freed and another
   // allocated in its place. Hashing a 64x32 sphere takes microseconds, far
   // less than uploading it again.
@@ -677,7 +643,7 @@ OsmesaBackend::MeshEntry* OsmesaBackend::upload_mesh(const Mesh& mesh, Diagnosti
   return &meshes_.back();
 }
 
-void OsmesaBackend::convert_texels(const Image& image, int bits) {
+void GlBackend::convert_texels(const Image& image, int bits) {
   // Row 0 of an Image is its top; GL's first row is t = 0. Flipping puts the
   // image's bottom at v = 0, the convention of OBJ files and of OpenGL.
   const auto w = static_cast<std::size_t>(image.width);
@@ -699,40 +665,40 @@ void OsmesaBackend::convert_texels(const Image& image, int bits) {
   }
 }
 
-void OsmesaBackend::upload_level(GLint level, int width, int height, int bits, bool srgb) {
+void GlBackend::upload_level(GLint level, int width, int height, int bits, bool srgb) {
   if (bits == 16) {
-    glTexImage2D(GL_TEXTURE_2D, level, GL_RGB16, width, height, 0, GL_RGB, GL_UNSIGNED_SHORT,
-                 texels16_.data());
+    gl_.TexImage2D(GL_TEXTURE_2D, level, GL_RGB16, width, height, 0, GL_RGB, GL_UNSIGNED_SHORT,
+                   texels16_.data());
   } else {
-    glTexImage2D(GL_TEXTURE_2D, level, srgb ? GL_SRGB8 : GL_RGB8, width, height, 0, GL_RGB,
-                 GL_UNSIGNED_BYTE, texels_.data());
+    gl_.TexImage2D(GL_TEXTURE_2D, level, srgb ? GL_SRGB8 : GL_RGB8, width, height, 0, GL_RGB,
+                   GL_UNSIGNED_BYTE, texels_.data());
   }
 }
 
-void OsmesaBackend::upload_mipmaps(TextureEntry& entry, bool srgb) {
+void GlBackend::upload_mipmaps(TextureEntry& entry, bool srgb) {
   gl_.ActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, entry.texture);
+  gl_.BindTexture(GL_TEXTURE_2D, entry.texture);
   GLint level_number = 1;
   if (entry.bits == 16) {
     for (const MipLevel16& level : build_mip_chain(texels16_.data(), entry.width, entry.height)) {
-      glTexImage2D(GL_TEXTURE_2D, level_number++, GL_RGB16, level.width, level.height, 0, GL_RGB,
-                   GL_UNSIGNED_SHORT, level.texels.data());
+      gl_.TexImage2D(GL_TEXTURE_2D, level_number++, GL_RGB16, level.width, level.height, 0, GL_RGB,
+                     GL_UNSIGNED_SHORT, level.texels.data());
     }
   } else {
     // An sRGB texture's levels are filtered as stored, like its level 0 is
     // uploaded: the mistake it models is in the format, not in the data.
     for (const MipLevel& level : build_mip_chain(texels_.data(), entry.width, entry.height)) {
-      glTexImage2D(GL_TEXTURE_2D, level_number++, srgb ? GL_SRGB8 : GL_RGB8, level.width,
-                   level.height, 0, GL_RGB, GL_UNSIGNED_BYTE, level.texels.data());
+      gl_.TexImage2D(GL_TEXTURE_2D, level_number++, srgb ? GL_SRGB8 : GL_RGB8, level.width,
+                     level.height, 0, GL_RGB, GL_UNSIGNED_BYTE, level.texels.data());
     }
   }
-  glBindTexture(GL_TEXTURE_2D, 0);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
   entry.has_mipmaps = true;
   ++stats_.mipmap_generations;
 }
 
-OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const TextureBinding& binding,
-                                                           Diagnostics& diagnostics) {
+GlBackend::TextureEntry* GlBackend::upload_texture(const TextureBinding& binding,
+                                                   Diagnostics& diagnostics) {
   const Image& image = *binding.image;
   const bool supplied = binding.mipmaps && binding.levels != nullptr;
   const std::string what = "uploading a " + std::to_string(image.width) + "x" +
@@ -753,7 +719,7 @@ OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const TextureBinding&
 
   evict_least_recent<TextureEntry>(
       textures_, kMaxCachedTextures,
-      [](const gl::Functions&, TextureEntry& e) { glDeleteTextures(1, &e.texture); }, gl_);
+      [](const gl::Functions& gl, TextureEntry& e) { gl.DeleteTextures(1, &e.texture); }, gl_);
 
   TextureEntry entry;
   entry.hash = hash;
@@ -761,9 +727,9 @@ OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const TextureBinding&
   entry.height = image.height;
   entry.bits = binding.bits;
   entry.last_used = tick_;
-  glGenTextures(1, &entry.texture);
+  gl_.GenTextures(1, &entry.texture);
   gl_.ActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, entry.texture);
+  gl_.BindTexture(GL_TEXTURE_2D, entry.texture);
   convert_texels(image, binding.bits);
   upload_level(0, image.width, image.height, binding.bits, binding.srgb);
   if (supplied) {
@@ -773,25 +739,25 @@ OsmesaBackend::TextureEntry* OsmesaBackend::upload_texture(const TextureBinding&
       upload_level(level_number++, level.width, level.height, binding.bits, binding.srgb);
     }
     // A chain that stops before 1x1 is complete only up to its last level.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL,
-                    static_cast<GLint>(binding.levels->size()));
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL,
+                      static_cast<GLint>(binding.levels->size()));
     entry.has_mipmaps = true;
   }
-  glBindTexture(GL_TEXTURE_2D, 0);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
   ++stats_.texture_uploads;
   if (binding.mipmaps && !supplied) upload_mipmaps(entry, binding.srgb);  // from level 0's texels
 
   Diagnostics errors = drain_errors(what);
   if (errors.has_errors()) {
     diagnostics.append(errors);
-    glDeleteTextures(1, &entry.texture);
+    gl_.DeleteTextures(1, &entry.texture);
     return nullptr;
   }
   textures_.push_back(entry);
   return &textures_.back();
 }
 
-GLint OsmesaBackend::uniform_location(Program& program, const std::string& name) {
+GLint GlBackend::uniform_location(Program& program, const std::string& name) {
   auto it = program.locations.find(name);
   if (it != program.locations.end()) return it->second;
   const GLint location = gl_.GetUniformLocation(program.id, name.c_str());
@@ -799,8 +765,8 @@ GLint OsmesaBackend::uniform_location(Program& program, const std::string& name)
   return location;
 }
 
-const OsmesaBackend::UniformInfo* OsmesaBackend::uniform_info(const Program& program,
-                                                              const std::string& name) const {
+const GlBackend::UniformInfo* GlBackend::uniform_info(const Program& program,
+                                                      const std::string& name) const {
   auto it = program.active.find(name);
   if (it != program.active.end()) return &it->second;
   // "a[2]" has the type listed for "a[0]".
@@ -814,7 +780,7 @@ const OsmesaBackend::UniformInfo* OsmesaBackend::uniform_info(const Program& pro
   return nullptr;
 }
 
-void OsmesaBackend::set_uniform(GLint location, std::size_t kind, const float* f, GLint integer) {
+void GlBackend::set_uniform(GLint location, std::size_t kind, const float* f, GLint integer) {
   switch (kind) {
     case 0:
       gl_.Uniform1f(location, f[0]);
@@ -836,7 +802,7 @@ void OsmesaBackend::set_uniform(GLint location, std::size_t kind, const float* f
   }
 }
 
-void OsmesaBackend::set_uniform(Program& program, GLint location, const UniformValue& value) {
+void GlBackend::set_uniform(Program& program, GLint location, const UniformValue& value) {
   const bool saved = std::any_of(program.saved.begin(), program.saved.end(),
                                  [&](const auto& s) { return s.first == location; });
   if (!saved) {
@@ -860,8 +826,9 @@ void OsmesaBackend::set_uniform(Program& program, GLint location, const UniformV
              value);
 }
 
-Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
-  if (!make_current()) return single_error({}, 0, "OSMesaMakeCurrent failed");
+Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
+  if (!make_current())
+    return single_error({}, 0, "making the " + info_.name + " context current failed");
   drain_errors("an earlier call");  // already reported there
   ++tick_;
 
@@ -938,15 +905,15 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
   if (diagnostics.has_errors()) return diagnostics;
 
   gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  glViewport(0, 0, call.width, call.height);
-  glClearColor(call.clear_color.r, call.clear_color.g, call.clear_color.b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
+  gl_.Viewport(0, 0, call.width, call.height);
+  gl_.ClearColor(call.clear_color.r, call.clear_color.g, call.clear_color.b, 1.0f);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl_.Enable(GL_DEPTH_TEST);
   if (call.cull_back_faces) {
-    glEnable(GL_CULL_FACE);
+    gl_.Enable(GL_CULL_FACE);
   } else {
-    glDisable(GL_CULL_FACE);
+    gl_.Disable(GL_CULL_FACE);
   }
 
   gl_.UseProgram(program.id);
@@ -955,7 +922,7 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
   diagnostics.append(drain_errors("restoring uniform defaults"));
   for (const Resolved& resolved : uniforms) {
     set_uniform(program, resolved.location, resolved.uniform->value);
-    const GLenum error = glGetError();
+    const GLenum error = gl_.GetError();
     if (error != GL_NO_ERROR) {
       diagnostics.error({}, 0,
                         "OpenGL reported " + gl::error_name(error) + " setting uniform `" +
@@ -966,7 +933,7 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
     const TextureBinding& binding = call.textures[i];
     const auto unit = static_cast<GLuint>(binding.unit);
     gl_.ActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, texture_names[i]);
+    gl_.BindTexture(GL_TEXTURE_2D, texture_names[i]);
     gl_.BindSampler(unit, samplers_[(binding.mipmaps ? 2 : 0) + (binding.repeat ? 1 : 0)]);
   }
 
@@ -975,20 +942,20 @@ Result<Image> OsmesaBackend::draw(ProgramId program_id, const DrawCall& call) {
   if (drawing) {
     if (mesh->index_count > 0) {
       gl_.BindVertexArray(mesh->vao);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->index_count), GL_UNSIGNED_INT,
-                     nullptr);
+      gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->index_count), GL_UNSIGNED_INT,
+                       nullptr);
       gl_.BindVertexArray(0);
     }
-    glFinish();
+    gl_.Finish();
     readback_.resize(static_cast<std::size_t>(call.width) * call.height * 4);
-    glReadPixels(0, 0, call.width, call.height, GL_RGBA, GL_FLOAT, readback_.data());
+    gl_.ReadPixels(0, 0, call.width, call.height, GL_RGBA, GL_FLOAT, readback_.data());
   }
 
   // Units left bound would be sampled by the next scene's unset samplers.
   for (const TextureBinding& binding : call.textures) {
     const auto unit = static_cast<GLuint>(binding.unit);
     gl_.ActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
     gl_.BindSampler(unit, 0);
   }
   gl_.ActiveTexture(GL_TEXTURE0);
