@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <random>
 
 namespace sg::e2e {
@@ -15,7 +16,8 @@ namespace {
 
 // A grader with the test cache; a spec that does not load ends the binary,
 // since every test using it would fail for the same reason.
-std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec) {
+std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec,
+                                    const std::string& backend = "auto") {
   auto sheet = load_sheet(spec);
   if (!sheet) {
     std::fprintf(stderr, "%s", sheet.diagnostics().to_string().c_str());
@@ -25,6 +27,7 @@ std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec) {
   options.include_hidden = true;
   options.flip_threads = 2;
   options.cache_dir = SHADERGRADE_TEST_CACHE;
+  options.backend.backend = backend;
   return std::make_unique<Grader>(std::move(sheet.value()), options);
 }
 
@@ -37,6 +40,13 @@ Grader& sheet1_grader() {
 
 Grader& grading1_grader() {
   static std::unique_ptr<Grader> grader = make_grader(grading1_file());
+  return *grader;
+}
+
+Grader& grading1_grader_on(const std::string& backend) {
+  static std::map<std::string, std::unique_ptr<Grader>> graders;
+  std::unique_ptr<Grader>& grader = graders[backend];
+  if (!grader) grader = make_grader(grading1_file(), backend);
   return *grader;
 }
 

@@ -25,6 +25,10 @@ Grader& sheet1_grader();
 // The same on the tutors' grading file: public and hidden scenes.
 Grader& grading1_grader();
 
+// The grading file's grader on one backend ("osmesa", "egl"), one per
+// backend for the binary.
+Grader& grading1_grader_on(const std::string& backend);
+
 // A fresh temporary folder, removed with the object.
 class TempDir {
  public:
