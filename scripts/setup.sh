@@ -8,7 +8,10 @@ set -euo pipefail
 
 packages=(
   cmake make g++ pkg-config
-  libosmesa6-dev          # headless Mesa (llvmpipe, softpipe)
+  libosmesa6-dev          # headless Mesa (llvmpipe, softpipe) through OSMesa
+  libegl-dev              # headless Mesa through EGL: headers and egl.pc (libegl1, glvnd's loader)
+  libegl-mesa0            # Mesa's EGL behind glvnd's libEGL (brings libgbm1; libgbm-dev is not needed)
+  libgl1-mesa-dri         # the Gallium drivers EGL loads (swrast_dri.so: llvmpipe, softpipe)
   glslang-dev             # GLSL validation
   glslang-tools           # glslang's CMake config names glslangValidator; without it configuring fails
   libglm-dev

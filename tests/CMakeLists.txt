@@ -43,25 +43,41 @@ add_test(NAME calibration.bake-llvmpipe-128
 set_tests_properties(calibration.bake-llvmpipe-128 PROPERTIES
   FIXTURES_SETUP sg_lp128_images ENVIRONMENT LP_NATIVE_VECTOR_WIDTH=128 LABELS calibration)
 
+# The same references through EGL (on llvmpipe, like OSMesa here).
+add_test(NAME calibration.bake-egl
+         COMMAND shadergrade bake --sheet grading/sheet1.toml --no-mistakes --backend egl
+                 --out ${SG_CALIBRATION}/egl
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calibration.bake-egl PROPERTIES
+  FIXTURES_SETUP sg_egl_images LABELS calibration)
+
 add_test(NAME calibration.llvmpipe
          COMMAND shadergrade calibrate --sheet grading/sheet1.toml
                  --alternatives ${SG_ALTERNATIVES}
                  --reference-images softpipe=${SG_CALIBRATION}/softpipe
                  --reference-images llvmpipe-128=${SG_CALIBRATION}/llvmpipe-128
+                 --reference-images egl=${SG_CALIBRATION}/egl
                  --out ${SG_CALIBRATION}/out-llvmpipe --report ${SG_CALIBRATION}/llvmpipe.txt
                  --require-margin ${SG_REQUIRED_MARGIN}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calibration.llvmpipe PROPERTIES
-  FIXTURES_REQUIRED "sg_softpipe_images;sg_lp128_images" LABELS calibration)
+  FIXTURES_REQUIRED "sg_softpipe_images;sg_lp128_images;sg_egl_images" LABELS calibration)
 
-foreach(config softpipe llvmpipe-128)
+# The students' side on other configurations, against the committed baked
+# images (OSMesa, llvmpipe, 256-bit): egl is a student whose Mesa has no
+# OSMesa.
+foreach(config softpipe llvmpipe-128 egl)
+  set(backend auto)
   if(config STREQUAL softpipe)
     set(env GALLIUM_DRIVER=softpipe)
+  elseif(config STREQUAL egl)
+    set(env LIBGL_ALWAYS_SOFTWARE=1)  # llvmpipe, as the images were made, even beside a GPU
+    set(backend egl)
   else()
     set(env LP_NATIVE_VECTOR_WIDTH=128)
   endif()
   add_test(NAME calibration.student-on-${config}
-           COMMAND shadergrade calibrate --sheet exercises/sheet1 --baked
+           COMMAND shadergrade calibrate --sheet exercises/sheet1 --baked --backend ${backend}
                    --alternatives ${SG_ALTERNATIVES}
                    --out ${SG_CALIBRATION}/out-${config} --report ${SG_CALIBRATION}/${config}.txt
                    --require-margin ${SG_REQUIRED_MARGIN}

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "e2e_support.hpp"
@@ -152,6 +153,13 @@ TEST_F(GradeCommand, LeavesAFolderPerStudentToHandBack) {
     // The tutor's full result names hidden scenes: it stays out of the folder.
     EXPECT_FALSE(fs::exists(dir / "grades.json")) << id;
     EXPECT_TRUE(fs::exists(out_->path() / "grades" / (std::string(id) + ".json"))) << id;
+  }
+  // Both name the backend the children rendered with (auto: OSMesa where it works).
+  auto results = nlohmann::json::parse(read_text(out_->path() / "students/alice/results.json"));
+  auto grades = nlohmann::json::parse(read_text(out_->path() / "grades/alice.json"));
+  for (const nlohmann::json& backend : {results["extra_data"]["backend"], grades["backend"]}) {
+    EXPECT_TRUE(backend["name"] == "osmesa" || backend["name"] == "egl") << backend.dump();
+    EXPECT_EQ(backend["driver_version"].get<std::string>().rfind("Mesa ", 0), 0u) << backend.dump();
   }
   EXPECT_TRUE(fs::exists(out_->path() / "students/bob/phong/knot-diff.png"));
   const std::string report = read_text(out_->path() / "students/bob/report.html");

@@ -37,7 +37,9 @@ bool wait_for(const std::function<bool()>& ready, std::chrono::seconds limit = 2
   return ready();
 }
 
-class Viewer : public ::testing::Test {
+// Through both backends: with EGL, the window (GLX) and the grader (EGL)
+// must hand glvnd's current context back and forth.
+class Viewer : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     display_ = ":" + std::to_string(70 + getpid() % 200);
@@ -48,8 +50,8 @@ class Viewer : public ::testing::Test {
     copy_shaders({reference1_dir(), reference1_dir() / "mistakes/phong/not-renormalised"},
                  student_.path());
     viewer_ = start(x("exec timeout 120 '" + std::string(SHADERGRADE_BINARY) +
-                      "' view phong --scene knot --student '" + student_.path().string() +
-                      "' --out '" + out_.path().string() + "'"));
+                      "' view phong --scene knot --backend " + GetParam() + " --student '" +
+                      student_.path().string() + "' --out '" + out_.path().string() + "'"));
     ASSERT_GT(viewer_, 0);
     CommandResult found =
         run_command(x("timeout 30 xdotool search --sync --name 'shadergrade view'"));
@@ -94,7 +96,7 @@ class Viewer : public ::testing::Test {
   TempDir student_, out_;
 };
 
-TEST_F(Viewer, ShowsYoursTheReferenceAndTheHeatMapAndReloadsOnSave) {
+TEST_P(Viewer, ShowsYoursTheReferenceAndTheHeatMapAndReloadsOnSave) {
   ASSERT_TRUE(wait_for([&] { return title().find("differs") != std::string::npos; })) << title();
 
   const Image yours = screenshot("yours");
@@ -159,6 +161,9 @@ TEST_F(Viewer, ShowsYoursTheReferenceAndTheHeatMapAndReloadsOnSave) {
            run_command("ps -p " + std::to_string(viewer_) + " -o stat= | grep -q Z").exit_code == 0;
   }));
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Viewer, ::testing::Values("osmesa", "egl"),
+                         [](const auto& param) { return param.param; });
 
 }  // namespace
 }  // namespace sg::e2e

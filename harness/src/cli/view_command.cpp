@@ -1,16 +1,17 @@
 // `shadergrade view TASK`: a window that shows the student's shader on a
 // scene while they work. Rendering takes the same path as a check (the
-// grader, OSMesa); the window (GLFW, a GLX context) only shows the images.
+// grader, OSMesa or EGL); the window (GLFW, a GLX context) only shows the images.
 // The two GL contexts live in one process and share Mesa's notion of "the
 // current context", so each side makes its own current before every use:
 // the grader's backend does so itself, and show() below releases and binds
 // the window's context (binding it again while GLX believes it current
-// would be skipped).
+// would be skipped), and render() releases it for an EGL grader.
 //
 // Keys: 1 yours, 2 reference, 3 heat map, 4 split (yours | reference),
 // Tab the next view, R reload, P save what the window shows, Esc or Q quit.
 // Dragging orbits the camera; with Shift it moves the light; Home resets.
 #define GLFW_INCLUDE_GLEXT  // the PFNGL...PROC types of GL 3
+#include <EGL/egl.h>
 #include <GLFW/glfw3.h>
 #include <sys/stat.h>
 
@@ -59,7 +60,7 @@ const char* mode_name(Mode m) {
 }
 
 // The few GL functions the window needs, from the window's context (the
-// process also has OSMesa's, which must not be called on it).
+// process also has the grader's, which must not be called on it).
 struct WindowGl {
   // GL 1.x entry points have no PFN typedefs; their declarations give the types.
   decltype(&::glGenTextures) GenTextures;
@@ -285,6 +286,9 @@ class Viewer {
   }
 
   void render() {
+    // And the other way round: glvnd binds an EGL context only while no GLX
+    // context is current, so the window's is released before the grader draws.
+    glfwMakeContextCurrent(nullptr);
     const SceneSpec scene = current_scene();
     auto drawn = grader_.render(task_, scene, student_);
     if (drawn) {
@@ -347,7 +351,12 @@ class Viewer {
 
   void show() {
     dirty_ = false;
-    // Release and bind: see the top of this file.
+    // Release and bind: see the top of this file. glvnd binds a GLX context
+    // only while no EGL context is current, so an EGL grader's is released
+    // (its backend binds it again before it draws).
+    if (eglGetCurrentContext() != EGL_NO_CONTEXT) {
+      eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
     glfwMakeContextCurrent(nullptr);
     glfwMakeContextCurrent(window_);
     glfwSetWindowTitle(window_, (title_ + " [" + mode_name(mode_) + "]").c_str());
