@@ -26,6 +26,9 @@ TEST_P(BackendReport, EveryResultFileOfACheckNamesIt) {
       run_shadergrade("check --student reference/sheet1 --task phong --color never --backend " +
                       backend + " --out '" + out.path().string() + "' --json '" + json.string() +
                       "' --junit '" + junit.string() + "' --html '" + html.string() + "'");
+  if (r.output.find("this build has no OSMesa backend") != std::string::npos) {
+    GTEST_SKIP() << r.output;
+  }
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("(" + backend + ": "), std::string::npos) << r.output;
 
@@ -52,6 +55,9 @@ TEST_P(BackendReport, TheBakedManifestNamesIt) {
   // The references only: what the manifest describes is the same.
   CommandResult r = run_shadergrade("bake --no-mistakes --backend " + backend + " --out '" +
                                     out.path().string() + "'");
+  if (r.output.find("this build has no OSMesa backend") != std::string::npos) {
+    GTEST_SKIP() << r.output;
+  }
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto manifest = nlohmann::json::parse(read_text(out.path() / "manifest.json"));
   EXPECT_EQ(manifest["backend"]["name"], backend);

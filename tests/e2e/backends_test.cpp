@@ -18,12 +18,14 @@ void PrintTo(const AlternativeSpec& alternative, std::ostream* out);  // alterna
 namespace sg::e2e {
 namespace {
 
-// Both graders, or the reason one cannot render here.
+// Whether both graders render here. Only a build without OSMesa is a
+// reason to skip; any other failure to make a context fails the test.
 bool both_backends(std::string& why) {
   for (const char* name : {"osmesa", "egl"}) {
     auto info = grading1_grader_on(name).backend_info();
     if (!info) {
       why = std::string(name) + " cannot create a context here: " + info.diagnostics().to_string();
+      if (why.find("this build has no OSMesa backend") == std::string::npos) ADD_FAILURE() << why;
       return false;
     }
   }

@@ -130,6 +130,9 @@ class BackendTest : public testing::TestWithParam<std::string> {
     backend_ = nullptr;
   }
   void SetUp() override {
+    if (GetParam() == "osmesa" && !render::osmesa_built()) {
+      GTEST_SKIP() << "this build has no OSMesa (libOSMesa was not found)";
+    }
     GlBackend*& backend = backends_[GetParam()];
     if (backend == nullptr) {
       auto created = GlBackend::create({}, context_factory(GetParam()));
@@ -830,7 +833,14 @@ TEST_P(BackendTest, AnotherDriverAfterTheFirstContextIsAClearError) {
 }
 
 // Tests that make their own backends (no shared one).
-class ApiTest : public testing::TestWithParam<std::string> {};
+class ApiTest : public testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam() == "osmesa" && !render::osmesa_built()) {
+      GTEST_SKIP() << "this build has no OSMesa (libOSMesa was not found)";
+    }
+  }
+};
 
 INSTANTIATE_TEST_SUITE_P(Apis, ApiTest, testing::Values("osmesa", "egl"),
                          [](const auto& param) { return param.param; });
