@@ -49,7 +49,7 @@ add_test(NAME calibration.bake-egl
                  --out ${SG_CALIBRATION}/egl
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calibration.bake-egl PROPERTIES
-  FIXTURES_SETUP sg_egl_images LABELS calibration)
+  FIXTURES_SETUP sg_egl_images ENVIRONMENT LIBGL_ALWAYS_SOFTWARE=1 LABELS calibration)
 
 add_test(NAME calibration.llvmpipe
          COMMAND shadergrade calibrate --sheet grading/sheet1.toml

@@ -28,25 +28,35 @@ std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec,
   options.flip_threads = 2;
   options.cache_dir = SHADERGRADE_TEST_CACHE;
   options.backend.backend = backend;
+  // Both on llvmpipe, as the references were made, also beside a GPU (which
+  // EGL would take); a driver named in the environment is left alone.
+  if (backend == "egl" && std::getenv("GALLIUM_DRIVER") == nullptr) {
+    options.backend.gallium_driver = "llvmpipe";
+  }
   return std::make_unique<Grader>(std::move(sheet.value()), options);
 }
 
 }  // namespace
 
+// The graders live as long as the process and are never destroyed: with
+// an OSMesa and an EGL context in one process, destroying them from a
+// static destructor runs after Mesa's own exit handler has terminated the
+// EGL display, and OSMesaMakeCurrent then crashes inside Mesa. (A command
+// has one grader, destroyed before main returns.)
 Grader& sheet1_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(sheet1_dir());
+  static Grader* grader = make_grader(sheet1_dir()).release();
   return *grader;
 }
 
 Grader& grading1_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(grading1_file());
+  static Grader* grader = make_grader(grading1_file()).release();
   return *grader;
 }
 
 Grader& grading1_grader_on(const std::string& backend) {
-  static std::map<std::string, std::unique_ptr<Grader>> graders;
-  std::unique_ptr<Grader>& grader = graders[backend];
-  if (!grader) grader = make_grader(grading1_file(), backend);
+  static auto* graders = new std::map<std::string, Grader*>;
+  Grader*& grader = (*graders)[backend];
+  if (grader == nullptr) grader = make_grader(grading1_file(), backend).release();
   return *grader;
 }
 

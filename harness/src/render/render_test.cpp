@@ -135,7 +135,13 @@ class BackendTest : public testing::TestWithParam<std::string> {
     }
     GlBackend*& backend = backends_[GetParam()];
     if (backend == nullptr) {
-      auto created = GlBackend::create({}, context_factory(GetParam()));
+      // llvmpipe, which the exact colours below are for, also where EGL
+      // would take a GPU; a driver named in the environment is left alone.
+      BackendOptions options;
+      if (GetParam() == "egl" && std::getenv("GALLIUM_DRIVER") == nullptr) {
+        options.gallium_driver = "llvmpipe";
+      }
+      auto created = GlBackend::create(options, context_factory(GetParam()));
       ASSERT_TRUE(created.ok()) << created.diagnostics().to_string();
       backend = created.value().release();
     }
