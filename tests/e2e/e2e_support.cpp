@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <random>
 
 namespace sg::e2e {
@@ -28,23 +29,53 @@ std::unique_ptr<Grader> make_grader(const std::filesystem::path& spec,
   return std::make_unique<Grader>(std::move(sheet.value()), options);
 }
 
+namespace {
+
+std::unique_ptr<Grader> make_grader_on(const std::filesystem::path& spec,
+                                       const std::string& backend) {
+  return make_grader(spec, [&](SheetSpec&, GraderOptions& options) {
+    options.backend.backend = backend;
+    // Both on llvmpipe, as the references were made, also beside a GPU (which
+    // EGL would take); a driver named in the environment is left alone.
+    if (backend == "egl" && std::getenv("GALLIUM_DRIVER") == nullptr) {
+      options.backend.gallium_driver = "llvmpipe";
+    }
+  });
+}
+
+}  // namespace
+
+// The shared graders live as long as the process and are never destroyed:
+// with an OSMesa and an EGL context in one process, destroying them from a
+// static destructor runs after Mesa's own exit handler has terminated the
+// EGL display, and OSMesaMakeCurrent then crashes inside Mesa. (A command
+// has one grader, destroyed before main returns.)
 Grader& sheet1_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(sheet1_dir());
+  static Grader* grader = make_grader(sheet1_dir()).release();
   return *grader;
 }
 
 Grader& grading1_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(grading1_file());
+  static Grader* grader = make_grader(grading1_file()).release();
+  return *grader;
+}
+
+Grader& grading_grader_on(const std::string& sheet, const std::string& backend) {
+  static auto* graders = new std::map<std::string, Grader*>;
+  Grader*& grader = (*graders)[sheet + "/" + backend];
+  if (grader == nullptr) {
+    grader = make_grader_on(source_dir() / "grading" / (sheet + ".toml"), backend).release();
+  }
   return *grader;
 }
 
 Grader& sheet2_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(sheet2_dir());
+  static Grader* grader = make_grader(sheet2_dir()).release();
   return *grader;
 }
 
 Grader& grading2_grader() {
-  static std::unique_ptr<Grader> grader = make_grader(grading2_file());
+  static Grader* grader = make_grader(grading2_file()).release();
   return *grader;
 }
 

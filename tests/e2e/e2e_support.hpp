@@ -30,6 +30,10 @@ Grader& sheet1_grader();
 // The same on the tutors' grading file: public and hidden scenes.
 Grader& grading1_grader();
 
+// The grader of a sheet's grading file (grading/<sheet>.toml) on one
+// backend ("osmesa", "egl"), one per sheet and backend for the binary.
+Grader& grading_grader_on(const std::string& sheet, const std::string& backend);
+
 // Sheet 2's, likewise.
 Grader& sheet2_grader();
 Grader& grading2_grader();

@@ -45,6 +45,7 @@ std::string default_sheet();
 struct CommonOptions {
   std::string sheet = default_sheet();
   std::string driver;
+  std::string backend = "auto";
   int threads = 2;
   double time_limit = 60;
 };
