@@ -317,7 +317,7 @@ struct MipChain {
 
 // What the texture settings make of a scene's normal map.
 struct Grader::DerivedTextures {
-  MipChain normal_map;               // as bound to uNormalMap
+  MipChain normal_map;  // uNormalMap at 16 bits; empty at 8, where the scene's own is bound
   MipChain lean_first, lean_second;  // empty unless the settings bind LEAN textures
   float lean_scale = 1.0f;
 };
@@ -520,8 +520,6 @@ const Grader::DerivedTextures& Grader::derived(const PreparedScene& scene,
   slot = std::make_unique<DerivedTextures>();
   if (settings.normal_map_bits == 16) {
     slot->normal_map = MipChain::of(averaged_normal_chain(scene.normal_map, 16));
-  } else {
-    slot->normal_map.base = scene.normal_map;
   }
   if (settings.lean) {
     LeanOptions options;
@@ -545,8 +543,9 @@ Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene,
   DrawCall call;
   call.mesh = &(*prepared)->mesh;
   call.uniforms = contract_uniforms(scene);
-  TextureBinding normal_map{kNormalMapUnit, &made.normal_map.base, true, true};
-  if (!made.normal_map.levels.empty()) {
+  TextureBinding normal_map{kNormalMapUnit, &(*prepared)->normal_map, true, true};
+  if (textures.normal_map_bits == 16) {
+    normal_map.image = &made.normal_map.base;
     normal_map.bits = 16;
     normal_map.levels = &made.normal_map.levels;
   }
