@@ -172,10 +172,12 @@ int run_kit(const KitOptions& opt) {
   // The student's README names Sheet 1's folders; a kit of another sheet
   // gets its own names there.
   if (auto readme = read_file(*root / "grading/kit/README.md")) {
-    for (std::size_t at = 0;
-         sheet->id != "sheet1" && (at = readme->find("sheet1", at)) != std::string::npos;
-         at += sheet->id.size()) {
-      readme->replace(at, 6, sheet->id);
+    const std::string written = "sheet1";
+    if (sheet->id != written) {
+      for (auto at = readme->find(written); at != std::string::npos;
+           at = readme->find(written, at + sheet->id.size())) {
+        readme->replace(at, written.size(), sheet->id);
+      }
     }
     kit.write(*root / "README.md", *readme);
   } else {
