@@ -41,7 +41,9 @@ check: build
 test:
 	@scripts/setup.sh --test
 	$(MAKE) build
+	@scripts/untracked-files.sh > $(BUILD)/untracked-before-tests.txt
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	@scripts/untracked-files.sh --since $(BUILD)/untracked-before-tests.txt
 	@echo; echo "Calibration margins (full tables in $(BUILD)/calibration/):"
 	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*/*.txt
 
@@ -56,8 +58,10 @@ sanitize:
 	$(MAKE) $(SANITIZE_BUILD)/Makefile
 	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS) \
 	  --target $(UNIT_TESTS:%=sg_%_tests) $(FUZZERS:%=%_replay)
+	@scripts/untracked-files.sh > $(SANITIZE_BUILD)/untracked-before-tests.txt
 	$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) -L 'unit|fuzz-replay' \
 	  --output-on-failure -j $(JOBS)
+	@scripts/untracked-files.sh --since $(SANITIZE_BUILD)/untracked-before-tests.txt
 
 fuzz:
 	@scripts/setup.sh --sanitize

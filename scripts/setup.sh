@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages shadergrade needs, and nothing when all of
-# them are there already. Run as root or with sudo available.
-#   scripts/setup.sh          what building and checking needs
-#   scripts/setup.sh --test   also what the test suite needs
+# Installs the Debian packages shadergrade needs, and nothing when all of
+# them are there already. Debian 12 (bookworm), 13 (trixie) and testing;
+# run as root or with sudo available.
+#   scripts/setup.sh             what building and checking needs
+#   scripts/setup.sh --test      also what the test suite needs
 #   scripts/setup.sh --sanitize  also what `make sanitize` and `make fuzz` need
+#   scripts/setup.sh --print     only print the packages it would ask for
 set -euo pipefail
 
 packages=(
   cmake make g++ pkg-config
-  libosmesa6-dev          # headless Mesa (llvmpipe, softpipe) through OSMesa
   libegl-dev              # headless Mesa through EGL: headers and egl.pc (libegl1, glvnd's loader)
   libegl-mesa0            # Mesa's EGL behind glvnd's libEGL (brings libgbm1; libgbm-dev is not needed)
-  libgl1-mesa-dri         # the Gallium drivers EGL loads (swrast_dri.so: llvmpipe, softpipe)
-  glslang-dev             # GLSL validation
+  libgl1-mesa-dri         # the Gallium drivers EGL loads (swrast_dri.so or libgallium: llvmpipe, softpipe)
+  glslang-dev             # GLSL validation (its public API only)
   glslang-tools           # glslang's CMake config names glslangValidator; without it configuring fails
   libglm-dev
   libopenimageio-dev      # image files of every format
@@ -27,29 +28,44 @@ packages=(
   libgtest-dev
   libbenchmark-dev
 )
+# Installed where the archive has them, and not missed where it has not:
+# Mesa removed OSMesa in 25.1, so Debian 12 and 13 have it and testing
+# does not; there shadergrade renders through EGL alone.
+optional_packages=(
+  libosmesa6-dev          # headless Mesa (llvmpipe, softpipe) through OSMesa
+)
 test_packages=(
   chromium                # headless browser that loads report.html in the tests
   xvfb xdotool            # a virtual display and key presses for the viewer's test
 )
 sanitize_packages=(
   clang                   # AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer
-  libclang-rt-14-dev      # their runtimes (clang only recommends them)
+  libclang-rt-dev         # their runtimes for the default clang (clang only recommends them)
 )
-if [[ ${1:-} == --test ]]; then
-  packages+=("${test_packages[@]}")
-elif [[ ${1:-} == --sanitize ]]; then
-  packages+=("${sanitize_packages[@]}")
-fi
+print_only=0
+for arg in "$@"; do
+  case $arg in
+    --test) packages+=("${test_packages[@]}") ;;
+    --sanitize) packages+=("${sanitize_packages[@]}") ;;
+    --print) print_only=1 ;;
+    *) echo "setup: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 
 missing=()
 for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
+  installed "$p" || missing+=("$p")
 done
+if [[ $print_only -eq 1 ]]; then
+  echo "${packages[*]} ${optional_packages[*]} (optional)"
+  exit 0
+fi
+# Only a run that installs anyway looks for the optional packages, so that a
+# set-up machine asks the archive nothing.
 [[ ${#missing[@]} -eq 0 ]] && exit 0
 
-echo "setup: installing ${missing[*]}"
 sudo=()
 if [[ $(id -u) -ne 0 ]]; then
   command -v sudo >/dev/null || { echo "setup: need root or sudo to install ${missing[*]}" >&2; exit 2; }
@@ -57,4 +73,13 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -q
+for p in "${optional_packages[@]}"; do
+  if ! installed "$p" && apt-cache show "$p" >/dev/null 2>&1 &&
+     [[ -n $(apt-cache policy "$p" | sed -n 's/^ *Candidate: *//p' | grep -v '(none)') ]]; then
+    missing+=("$p")
+  elif ! installed "$p"; then
+    echo "setup: $p is not in this release's archive; shadergrade will render through EGL only"
+  fi
+done
+echo "setup: installing ${missing[*]}"
 "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -243,29 +243,31 @@ TEST_F(GradeCommand, ShardsTogetherGradeEveryoneOnceAndMergeToOneRun) {
   EXPECT_EQ(read_text(merged.path() / "tasks.csv"), read_text(out_->path() / "tasks.csv"));
 }
 
-// Under a memory limit of its own: a shader that needs more memory than a
-// child may have is that task's error, and the rest of the batch is graded.
-TEST(GradeCommandLimits, AShaderThatExhaustsMemoryIsAnErrorAndTheOthersAreGraded) {
-  TempDir batch, out;
+// A shader that would need more memory than a child may have (LLVM needs
+// gigabytes to compile this array) is refused at validation, so that its
+// verdict and message are the same on every machine and under any memory
+// limit; the rest of the batch is graded.
+TEST(GradeCommandLimits, AShaderThatWouldExhaustMemoryIsAnErrorAndTheOthersAreGraded) {
+  TempDir batch;
   copy_shaders({reference1_dir()}, batch.path() / "judy");
   copy_shaders({reference1_dir()}, batch.path() / "grace");
-  // LLVM needs gigabytes to compile this array.
   std::ofstream(batch.path() / "grace/phong.frag") << phong_with(
       "    float big[20000000];\n"
       "    for (int i = 0; i < 3; ++i) big[i * 7919 + int(gl_FragCoord.x)] = color.r;\n",
       "vec4(color + big[int(gl_FragCoord.y)], 1.0)");
-  // A loaded machine may take more than 5 s to exhaust the memory; the time
-  // limit is not what this test is about.
-  CommandResult r =
-      run_shadergrade(grade_args(batch.path(), out.path(), "--memory-limit 1024", 60));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto book = rows(read_text(out.path() / "gradebook.csv"));
-  EXPECT_EQ(book.at("judy"), "judy,10.00,10.00,10.00,10.00,40.00");
-  EXPECT_EQ(book.at("grace"), "grace,10.00,0.00,10.00,10.00,30.00");
-  const std::string tasks = read_text(out.path() / "tasks.csv");
-  EXPECT_NE(tasks.find("grace,phong,error,0.00,10.00,,,\"ran out of memory (limit 1024 MiB)"),
-            std::string::npos)
-      << tasks;
+  for (const char* limit : {"--memory-limit 1024", "--memory-limit 4096"}) {
+    TempDir run_out;
+    CommandResult r = run_shadergrade(grade_args(batch.path(), run_out.path(), limit, 60));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto book = rows(read_text(run_out.path() / "gradebook.csv"));
+    EXPECT_EQ(book.at("judy"), "judy,10.00,10.00,10.00,10.00,40.00") << limit;
+    EXPECT_EQ(book.at("grace"), "grace,10.00,0.00,10.00,10.00,30.00") << limit;
+    const std::string tasks = read_text(run_out.path() / "tasks.csv");
+    EXPECT_NE(tasks.find("grace,phong,error,0.00,10.00,"), std::string::npos) << tasks;
+    EXPECT_NE(tasks.find("'big' is a large array: 20000000 values"), std::string::npos)
+        << limit << "\n"
+        << tasks;
+  }
 }
 
 }  // namespace

@@ -36,6 +36,13 @@ inline constexpr std::size_t kMaxShaderSourceBytes = 2u << 20;
 // compiler, which recurses on the tree, crashes at some 15000.
 inline constexpr int kMaxSyntaxDepth = 1000;
 
+// The most scalar values a shader may keep in local (private) arrays, all
+// of them together: 16384, 64 KiB of 32-bit values. A software renderer
+// keeps them for every pixel it shades at once, and LLVM needs gigabytes to
+// compile an array of millions, so that a larger one would end as a crash
+// or an out-of-memory error depending on the machine.
+inline constexpr long long kMaxPrivateComponents = 16384;
+
 struct ShaderSource {
   ShaderStage stage = ShaderStage::vertex;
   std::string path;  // as the student should see it, e.g. "student/sheet1/phong.frag"

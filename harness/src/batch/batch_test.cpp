@@ -113,6 +113,7 @@ TEST(Isolation, AnIsolatedChildHasNoNetworkWhereTheSystemAllowsIt) {
 TEST(Isolation, ResourceLimitsEndARunaway) {
   ChildLimits limits;
   limits.file_bytes = 1 << 20;
+  limits.isolate = true;  // the file lands in the child's own folder, not the checkout
   const ChildOutcome big = run_child(
       {"/bin/sh", "-c", "trap '' XFSZ; head -c 3000000 /dev/zero > big; echo rc=$?"}, limits);
   EXPECT_EQ(big.output.find("rc=0"), std::string::npos) << big.output;

@@ -1,6 +1,8 @@
 #include "relaunch.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -23,6 +25,10 @@ struct Prepared {
   std::vector<std::string> args;      // this process's command line
   std::vector<std::string> task_ids;  // by the grader's task index
   char settled[512] = {};             // filled by the handler
+  // The address-space limit (RLIMIT_AS) in bytes, 0 when none, and the
+  // page size: a crash with nearly all of it mapped is memory running out.
+  unsigned long long memory_limit = 0;
+  unsigned long long page_size = 4096;
   std::vector<char*> argv;            // args, "--settled", settled, nullptr
 };
 
@@ -33,19 +39,53 @@ void append(char* buffer, std::size_t& n, std::size_t capacity, const char* text
   buffer[n] = '\0';
 }
 
+void append_number(char* buffer, std::size_t& n, std::size_t capacity, unsigned long long value) {
+  char digits[24];
+  int d = 0;
+  do {
+    digits[d++] = static_cast<char>('0' + value % 10);
+    value /= 10;
+  } while (value > 0 && d < 23);
+  while (d > 0 && n + 1 < capacity) buffer[n++] = digits[--d];
+  buffer[n] = '\0';
+}
+
+// The bytes this process has mapped, from /proc/self/statm; 0 when unknown.
+// Only system calls: it runs in the crash handler.
+unsigned long long mapped_bytes(unsigned long long page_size) {
+  const int fd = open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  char text[64];
+  const ssize_t got = read(fd, text, sizeof text - 1);
+  close(fd);
+  unsigned long long pages = 0;
+  for (ssize_t i = 0; i < got && text[i] >= '0' && text[i] <= '9'; ++i)
+    pages = pages * 10 + static_cast<unsigned long long>(text[i] - '0');
+  return pages * page_size;
+}
+
+// Mesa and LLVM do not all check what malloc returns, so a shader whose
+// compilation exhausts the memory limit often ends in SIGSEGV rather than
+// std::bad_alloc. With 85 % of the limit mapped at the crash, memory is what
+// ran out, on every machine alike.
+bool out_of_memory(const Prepared& p) {
+  if (p.memory_limit == 0) return false;
+  return mapped_bytes(p.page_size) >= p.memory_limit / 100 * 85;
+}
+
 void on_crash(int signal_number) {
   Prepared* p = g_prepared;
   const int task = p && p->grader ? p->grader->task_index() : -1;
   if (task < 0 || task >= static_cast<int>(p->task_ids.size())) return;  // SA_RESETHAND: dies
   std::size_t n = 0;
   append(p->settled, n, sizeof p->settled, p->task_ids[static_cast<std::size_t>(task)].c_str());
-  append(p->settled, n, sizeof p->settled, "=crash:");
-  char digits[16];
-  int d = 0;
-  for (int v = signal_number; v > 0 && d < 15; v /= 10)
-    digits[d++] = static_cast<char>('0' + v % 10);
-  while (d > 0 && n + 1 < sizeof p->settled) p->settled[n++] = digits[--d];
-  p->settled[n] = '\0';
+  if (out_of_memory(*p)) {
+    append(p->settled, n, sizeof p->settled, "=oom:");
+    append_number(p->settled, n, sizeof p->settled, p->memory_limit >> 20);
+  } else {
+    append(p->settled, n, sizeof p->settled, "=crash:");
+    append_number(p->settled, n, sizeof p->settled, static_cast<unsigned>(signal_number));
+  }
   static const char kMessage[] =
       "error: the grader crashed during a task; grading the other tasks in a fresh process\n";
   (void)!write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
@@ -85,6 +125,12 @@ void arm_relaunch(const Grader& grader) {
   p->exe = exe.string();
   p->args = std::move(args);
   for (const auto& t : grader.sheet().tasks) p->task_ids.push_back(t.id);
+  if (rlimit limit{}; getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    p->memory_limit = limit.rlim_cur;
+  }
+  if (const long page = sysconf(_SC_PAGESIZE); page > 0) {
+    p->page_size = static_cast<unsigned long long>(page);
+  }
   for (auto& a : p->args) p->argv.push_back(a.data());
   static char settled_flag[] = "--settled";
   p->argv.push_back(settled_flag);
@@ -144,6 +190,12 @@ std::map<std::string, Grader::Settled> parse_settled(const std::vector<std::stri
       s.message = "the grader crashed on this task (" + signal_name(std::atoi(detail.c_str())) +
                   ") while compiling or drawing its shaders. A very deeply nested expression "
                   "or a huge shader can overflow the shader compiler's stack; the other tasks "
+                  "were graded in a fresh process.";
+    } else if (verdict == "oom") {
+      s.verdict = Verdict::error;
+      s.message = "ran out of memory (limit " + detail +
+                  " MiB) while compiling or drawing its shaders; a huge shader or a very "
+                  "large array needs more memory than the grader may use. The other tasks "
                   "were graded in a fresh process.";
     } else {
       errors.push_back(v);

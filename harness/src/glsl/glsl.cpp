@@ -138,6 +138,32 @@ void add_internal_error(Diagnostics& out, const std::string& what) {
                 "); this is a fault of the harness, not of your shader: please report it");
 }
 
+// An error at the largest local array when the shader's local arrays hold
+// more than the harness accepts; returns whether they fit.
+bool report_private_storage(Diagnostics& out, const PreparedStage& p,
+                            const glsl::StageFacts& facts) {
+  long long total = 0;
+  const glsl::PrivateArray* largest = nullptr;
+  for (const glsl::PrivateArray& a : facts.private_arrays) {
+    total += a.components;
+    if (largest == nullptr || a.components > largest->components) largest = &a;
+  }
+  if (largest == nullptr || total <= kMaxPrivateComponents) return true;
+  std::string what = "'" + largest->name + "' is a large array: " +
+                     std::to_string(largest->components) + " values";
+  if (total != largest->components) {
+    what += ", and the local arrays of this " + std::string(stage_noun(p.stage)) + " hold " +
+            std::to_string(total) + " in all";
+  }
+  out.error(p.source->path, largest->line,
+            what + ". The renderer keeps local arrays for every pixel it shades at once, so "
+                   "the harness accepts at most " +
+                std::to_string(kMaxPrivateComponents) +
+                " values (64 KiB) in a shader's local arrays: make the array smaller, or "
+                "compute its values where they are needed");
+  return false;
+}
+
 // Turns one stage's compile outcome into diagnostics; returns whether it
 // compiled as the course requires (glslang accepted it and bytes and
 // #version are right).
@@ -165,6 +191,7 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
                   std::to_string(kMaxSyntaxDepth) + ": split it into several statements");
     return false;
   }
+  if (facts.compiled && !report_private_storage(out, p, facts)) return false;
   if (!facts.compiled) {
     if (!glsl::has_error(facts.log)) {
       out.error(p.source->path, 0,

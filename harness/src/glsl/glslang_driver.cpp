@@ -1,8 +1,7 @@
 #include "glsl/glslang_driver.hpp"
 
-#include <glslang/Include/Types.h>
-#include <glslang/Include/intermediate.h>
-#include <glslang/MachineIndependent/localintermediate.h>
+// glslang's public API only: since glslang 13 its other headers are not
+// installed.
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <pthread.h>
@@ -93,229 +92,80 @@ EProfile default_profile(int default_version) {
 
 constexpr auto kMessages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
 
-std::string to_std(const glslang::TString& s) { return std::string(s.c_str(), s.size()); }
-
-std::string scalar_prefix(glslang::TBasicType t) {
-  switch (t) {
-    case glslang::EbtDouble:
-      return "d";
-    case glslang::EbtInt:
-      return "i";
-    case glslang::EbtUint:
-      return "u";
-    case glslang::EbtBool:
-      return "b";
-    default:
-      return "";
-  }
+// The text after glslang's preprocessor (macros expanded, #if resolved, the
+// lines kept), for the syntax scan; the text itself when preprocessing
+// fails, whose errors the parse reports anyway.
+std::string preprocessed(EShLanguage language, const std::string& text, int default_version) {
+  glslang::TShader shader(language);
+  const char* strings[] = {text.c_str()};
+  const int lengths[] = {static_cast<int>(text.size())};
+  shader.setStringsWithLengths(strings, lengths, 1);
+  glslang::TShader::ForbidIncluder includer;
+  std::string out;
+  const bool ok = shader.preprocess(GetDefaultResources(), default_version,
+                                    default_profile(default_version),
+                                    /*forceDefaultVersionAndProfile=*/false,
+                                    /*forwardCompatible=*/false, kMessages, &out, includer);
+  return ok ? out : text;
 }
 
-// The type as a student writes it.
-std::string spell_type(const glslang::TType& type) {
-  std::string s;
-  const glslang::TBasicType basic = type.getBasicType();
-  if (basic == glslang::EbtSampler) {
-    s = to_std(type.getSampler().getString());
-  } else if (basic == glslang::EbtStruct || basic == glslang::EbtBlock) {
-    s = to_std(type.getTypeName());
-  } else if (type.isMatrix()) {
-    s = scalar_prefix(basic) + "mat" + std::to_string(type.getMatrixCols());
-    if (type.getMatrixRows() != type.getMatrixCols()) {
-      s += 'x';
-      s += std::to_string(type.getMatrixRows());
-    }
-  } else if (type.isVector()) {
-    s = scalar_prefix(basic) + "vec" + std::to_string(type.getVectorSize());
-  } else {
-    s = type.getBasicTypeString().c_str();
-  }
-  if (type.isArray() && type.getArraySizes() != nullptr) {
-    const glslang::TArraySizes& sizes = *type.getArraySizes();
-    for (int d = 0; d < sizes.getNumDims(); ++d) {
-      const int n = sizes.getDimSize(d);
-      s += '[';
-      if (n > 0) s += std::to_string(n);
-      s += ']';
-    }
-  }
-  return s;
+// What the syntax scan found, into the stage's facts.
+void add_syntax_facts(StageFacts& facts, SyntaxFacts syntax) {
+  facts.globals = std::move(syntax.globals);
+  facts.used = std::move(syntax.used);
+  facts.max_depth = syntax.max_depth;
+  facts.deepest_line = syntax.deepest_line;
+  facts.endless_loops = std::move(syntax.endless_loops);
+  facts.private_arrays = std::move(syntax.private_arrays);
 }
 
-std::string interpolation_of(const glslang::TQualifier& q) {
-  if (q.flat) return "flat";
-  if (q.nopersp) return "noperspective";
-  return "";
+const DeclaredVariable* declared(const StageFacts& facts, std::string_view name) {
+  const std::string_view base = name.substr(0, name.find('['));
+  for (const DeclaredVariable& v : facts.globals)
+    if (v.name == base) return &v;
+  return nullptr;
 }
 
-int location_of(const glslang::TQualifier& q) {
-  return q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
-}
-
-// Walks one stage's AST: global declarations from the linker objects (which
-// hold every global, used or not) and the first reference to each name.
-class FactCollector : public glslang::TIntermTraverser {
- public:
-  explicit FactCollector(StageFacts& facts) : facts_(facts) {}
-
-  bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
-    note_depth(*node);
-    if (node->getOp() != glslang::EOpLinkerObjects) return true;
-    for (TIntermNode* child : node->getSequence()) {
-      if (const glslang::TIntermSymbol* symbol = child->getAsSymbolNode()) declare(*symbol);
-    }
-    return false;
-  }
-
-  void visitSymbol(glslang::TIntermSymbol* symbol) override {
-    use(to_std(symbol->getName()), symbol->getLoc().line);
-  }
-
-  bool visitLoop(glslang::TVisit, glslang::TIntermLoop* node) override {
-    note_depth(*node);
-    if (always_true(node->getTest()) && !can_leave(node->getBody())) {
-      facts_.endless_loops.push_back(node->getLoc().line);
-    }
-    return true;
-  }
-
-  bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
-    note_depth(*node);
-    return true;
-  }
-
-  bool visitBinary(glslang::TVisit, glslang::TIntermBinary* node) override {
-    note_depth(*node);
-    // A member of a block (gl_PerVertex.gl_Position, an anonymous uniform block)
-    // is reached as block[index].
-    if (node->getOp() == glslang::EOpIndexDirectStruct && node->getLeft() != nullptr &&
-        node->getRight() != nullptr) {
-      const glslang::TType& block = node->getLeft()->getType();
-      const glslang::TIntermConstantUnion* index = node->getRight()->getAsConstantUnion();
-      if (block.isStruct() && index != nullptr && !index->getConstArray().empty()) {
-        const int i = index->getConstArray()[0].getIConst();
-        const glslang::TTypeList& members = *block.getStruct();
-        if (i >= 0 && static_cast<std::size_t>(i) < members.size()) {
-          use(to_std(members[static_cast<std::size_t>(i)].type->getFieldName()),
-              node->getLoc().line);
-        }
-      }
-    }
-    return true;
-  }
-
- private:
-  // `for (;;)` has no test; `while (true)` a constant one.
-  static bool always_true(const glslang::TIntermTyped* test) {
-    if (test == nullptr) return true;
-    const glslang::TIntermConstantUnion* constant = test->getAsConstantUnion();
-    return constant != nullptr && constant->getConstArray().size() == 1 &&
-           constant->getConstArray()[0].getType() == glslang::EbtBool &&
-           constant->getConstArray()[0].getBConst();
-  }
-
-  // Whether the body holds a break, return or discard anywhere. A break of
-  // an inner loop counts too: a missed warning is better than a false one.
-  static bool can_leave(TIntermNode* body) {
-    struct ExitFinder : glslang::TIntermTraverser {
-      bool found = false;
-      bool visitBranch(glslang::TVisit, glslang::TIntermBranch* branch) override {
-        const glslang::TOperator op = branch->getFlowOp();
-        found = found || op == glslang::EOpBreak || op == glslang::EOpReturn ||
-                op == glslang::EOpKill || op == glslang::EOpTerminateInvocation;
-        return !found;
-      }
-    } finder;
-    if (body != nullptr) body->traverse(&finder);
-    return finder.found;
-  }
-
-  // The deepest node so far and its line (`depth` counts its ancestors).
-  void note_depth(const TIntermNode& node) {
-    if (depth + 1 <= facts_.max_depth) return;
-    facts_.max_depth = depth + 1;
-    facts_.deepest_line = node.getLoc().line;
-  }
-
-  void use(std::string name, int line) {
-    auto [it, inserted] = facts_.used.emplace(std::move(name), line);
-    if (!inserted && it->second == 0) it->second = line;
-  }
-
-  void declare(const glslang::TIntermSymbol& symbol) {
-    const glslang::TType& type = symbol.getType();
-    const glslang::TQualifier& q = type.getQualifier();
-    DeclaredVariable v;
-    switch (q.storage) {
-      case glslang::EvqUniform:
-        v.kind = type.getBasicType() == glslang::EbtBlock ? StorageKind::uniform_block
-                                                          : StorageKind::uniform;
-        break;
-      case glslang::EvqVaryingIn:
-        v.kind = StorageKind::input;
-        break;
-      case glslang::EvqVaryingOut:
-        v.kind = StorageKind::output;
-        break;
-      default:
-        return;  // plain globals and constants are the shader's own business
-    }
-    v.type = spell_type(type);
-    v.name =
-        type.getBasicType() == glslang::EbtBlock && to_std(symbol.getName()).starts_with("anon@")
-            ? v.type
-            : to_std(symbol.getName());
-    v.location = location_of(q);
-    v.interpolation = interpolation_of(q);
-    v.builtin =
-        v.name.starts_with("gl_") || v.type.starts_with("gl_") || q.builtIn != glslang::EbvNone;
-    facts_.globals.push_back(std::move(v));
-  }
-
-  StageFacts& facts_;
-};
-
-void collect_facts(const glslang::TShader& shader, StageFacts& facts) {
-  const glslang::TIntermediate* intermediate = shader.getIntermediate();
-  if (intermediate == nullptr || intermediate->getTreeRoot() == nullptr) return;
-  FactCollector collector(facts);
-  intermediate->getTreeRoot()->traverse(&collector);
-}
-
-// Reflection: what the linked program really uses.
-InterfaceVariable reflected(const glslang::TObjectReflection& object) {
+// Reflection: what the linked program really uses. Its public record has a
+// name and a GL type; the declared spelling (an array's size, a struct's
+// name) and the location come from the declaration.
+InterfaceVariable reflected(const glslang::TObjectReflection& object,
+                            const DeclaredVariable* declaration) {
   InterfaceVariable v;
   v.name = object.name;
-  const glslang::TType* type = object.getType();
   v.type = gl_type_name(object.glDefineType);
-  if (type != nullptr) {
+  if (declaration != nullptr) {
+    const std::size_t bracket = declaration->type.find('[');
     if (v.type.empty()) {
-      v.type = spell_type(*type);
-    } else if (type->isArray()) {
-      // The declared size; object.size only counts up to the last element used.
-      const int declared = type->getOuterArraySize();
-      v.type += '[';
-      v.type += std::to_string(declared > 0 ? declared : object.size);
-      v.type += ']';
+      v.type = declaration->type;
+    } else if (bracket != std::string::npos && v.name.find('.') == std::string::npos) {
+      v.type += declaration->type.substr(bracket);
     }
-    v.location = location_of(type->getQualifier());
+    v.location = declaration->location;
   }
   return v;
 }
 
-ReflectedProgram reflect(glslang::TProgram& program) {
+ReflectedProgram reflect(glslang::TProgram& program, const StageFacts& vertex,
+                         const StageFacts& fragment) {
   ReflectedProgram out;
   if (!program.buildReflection(EShReflectionDefault)) return out;
   for (int i = 0; i < program.getNumUniformVariables(); ++i) {
-    InterfaceVariable v = reflected(program.getUniform(i));
+    const glslang::TObjectReflection& u = program.getUniform(i);
+    const DeclaredVariable* d = declared(vertex, u.name);
+    if (d == nullptr) d = declared(fragment, u.name);
+    InterfaceVariable v = reflected(u, d);
     v.location = -1;  // GLSL 3.30 uniforms have no explicit locations
     out.uniforms.push_back(std::move(v));
   }
   for (int i = 0; i < program.getNumPipeInputs(); ++i) {
-    InterfaceVariable v = reflected(program.getPipeInput(i));
+    const glslang::TObjectReflection& a = program.getPipeInput(i);
+    InterfaceVariable v = reflected(a, declared(vertex, a.name));
     if (!v.name.starts_with("gl_")) out.attributes.push_back(std::move(v));
   }
   for (int i = 0; i < program.getNumPipeOutputs(); ++i) {
-    InterfaceVariable v = reflected(program.getPipeOutput(i));
+    const glslang::TObjectReflection& o = program.getPipeOutput(i);
+    InterfaceVariable v = reflected(o, declared(fragment, o.name));
     if (!v.name.starts_with("gl_")) out.outputs.push_back(std::move(v));
   }
   return out;
@@ -323,7 +173,11 @@ ReflectedProgram reflect(glslang::TProgram& program) {
 
 // Parses one stage into `shader` and records the log and facts.
 void parse_into(glslang::TShader& shader, const std::string& text, int default_version,
-                StageFacts& facts) {
+                ShaderStage stage, StageFacts& facts) {
+  // Declarations are scanned whether or not the stage compiles: a mistyped
+  // uniform often causes the compile error the student is looking at.
+  add_syntax_facts(facts,
+                   scan_syntax(preprocessed(to_glslang(stage), text, default_version), stage));
   const char* strings[] = {text.c_str()};
   const int lengths[] = {static_cast<int>(text.size())};
   shader.setStringsWithLengths(strings, lengths, 1);
@@ -332,9 +186,6 @@ void parse_into(glslang::TShader& shader, const std::string& text, int default_v
                    /*forceDefaultVersionAndProfile=*/false,
                    /*forwardCompatible=*/false, kMessages);
   facts.log = parse_info_log(shader.getInfoLog());
-  // Declarations parsed before an error are kept too: a mistyped uniform
-  // often causes the compile error the student is looking at.
-  collect_facts(shader, facts);
 }
 
 std::string describe(const std::exception_ptr& error) {
@@ -358,7 +209,7 @@ StageFacts compile_stage(ShaderStage stage, const std::string& text, int default
     initialize_glslang_once();
     run_with_large_stack([&] {
       glslang::TShader shader(to_glslang(stage));
-      parse_into(shader, text, default_version, facts);
+      parse_into(shader, text, default_version, stage, facts);
       if (!link_alone || !facts.compiled) return;
       glslang::TProgram program;  // destroyed before the shader
       program.addShader(&shader);
@@ -381,8 +232,8 @@ ProgramFacts compile_and_link(const std::string& vertex_text, const std::string&
       // Declared in this order so that the program is destroyed before its shaders.
       glslang::TShader vertex(EShLangVertex);
       glslang::TShader fragment(EShLangFragment);
-      parse_into(vertex, vertex_text, default_version, facts.vertex);
-      parse_into(fragment, fragment_text, default_version, facts.fragment);
+      parse_into(vertex, vertex_text, default_version, ShaderStage::vertex, facts.vertex);
+      parse_into(fragment, fragment_text, default_version, ShaderStage::fragment, facts.fragment);
       if (!facts.vertex.compiled || !facts.fragment.compiled) return;
       glslang::TProgram program;
       program.addShader(&vertex);
@@ -390,7 +241,7 @@ ProgramFacts compile_and_link(const std::string& vertex_text, const std::string&
       facts.link_attempted = true;
       facts.linked = program.link(kMessages);
       facts.link_log = parse_info_log(program.getInfoLog());
-      if (facts.linked) facts.reflection = reflect(program);
+      if (facts.linked) facts.reflection = reflect(program, facts.vertex, facts.fragment);
     });
   } catch (...) {
     facts.linked = false;

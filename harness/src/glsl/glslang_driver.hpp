@@ -9,36 +9,21 @@
 #include <vector>
 
 #include "glsl/info_log.hpp"
+#include "glsl/syntax_scan.hpp"
 #include "shadergrade/glsl.hpp"
 
 namespace sg::glsl {
 
-enum class StorageKind { uniform, uniform_block, input, output };
-
-// A global variable as declared, used or not (from the AST's linker objects).
-struct DeclaredVariable {
-  std::string name;
-  std::string type;  // GLSL spelling: "vec3", "mat4", "sampler2D", "float[4]", a block's name
-  StorageKind kind = StorageKind::uniform;
-  int location = -1;          // explicit layout(location = N), else -1
-  std::string interpolation;  // "flat", "noperspective", or "" (smooth)
-  bool builtin = false;       // gl_*
-};
-
 struct StageFacts {
   bool compiled = false;
   std::vector<LogEntry> log;
+  // From the syntax scan (see SyntaxFacts), whether or not it compiled.
   std::vector<DeclaredVariable> globals;
-  // Names of global variables and block members referenced in the code, with
-  // the line of the first reference (0 when glslang gave none).
   std::map<std::string, int> used;
-  // How deep the syntax tree goes (operators, calls and blocks within each
-  // other), and the line of its deepest node.
   int max_depth = 0;
   int deepest_line = 0;
-  // Lines of loops that cannot end: no condition (or a constant true one)
-  // and no break, return or discard in the body.
   std::vector<int> endless_loops;
+  std::vector<PrivateArray> private_arrays;
   // compile_stage with link_alone: the stage linked as a program by itself.
   bool linked_alone = false;
   std::vector<LogEntry> link_log;
