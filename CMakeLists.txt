@@ -97,3 +97,58 @@ if(SHADERGRADE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeList
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# `make package`: a .deb for the Debian release it is built on, with the
+# command, its image plugin, a man page and the public sheets as a student
+# kit holds them (baked reference and mistake images, hints, templates; no
+# solution shaders, no grading files). dpkg-shlibdeps finds the libraries
+# the binaries link; what Mesa loads at run time is named here.
+install(TARGETS shadergrade RUNTIME DESTINATION bin)
+install(TARGETS shadergrade_oiio LIBRARY DESTINATION lib/shadergrade)
+install(FILES harness/man/shadergrade.1 DESTINATION share/man/man1)
+set(shadergrade_package_data ${CMAKE_BINARY_DIR}/package-data)
+file(GLOB shadergrade_public_sheets LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/exercises
+     ${PROJECT_SOURCE_DIR}/exercises/*)
+set(shadergrade_kit_commands)
+foreach(sheet ${shadergrade_public_sheets})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/exercises/${sheet}/sheet.toml)
+    list(APPEND shadergrade_kit_commands
+         COMMAND shadergrade kit --sheet exercises/${sheet} --out ${shadergrade_package_data}/${sheet})
+    foreach(part exercises reference student)
+      install(DIRECTORY ${shadergrade_package_data}/${sheet}/${part} DESTINATION share/shadergrade
+              OPTIONAL)
+    endforeach()
+  endif()
+endforeach()
+add_custom_target(shadergrade-package-data
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${shadergrade_package_data}
+  ${shadergrade_kit_commands}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS shadergrade
+  COMMENT "The public sheets for the package, as student kits hold them")
+
+# The release goes into the version ("0.1.0+deb12"), so that packages built
+# on different releases are told apart.
+set(shadergrade_release "")
+if(EXISTS /etc/os-release)
+  file(STRINGS /etc/os-release os_version_id REGEX "^VERSION_ID=")
+  string(REGEX REPLACE "^VERSION_ID=\"?([^\"]*)\"?$" "\\1" shadergrade_release "${os_version_id}")
+endif()
+if(shadergrade_release STREQUAL "")
+  set(shadergrade_release testing)
+endif()
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME shadergrade)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION}+deb${shadergrade_release})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "grades GLSL shader exercises against reference renders")
+set(CPACK_PACKAGE_DESCRIPTION
+    "shadergrade validates students' GLSL shaders with glslang, renders fixed scenes headlessly with Mesa (OSMesa or EGL), compares them with reference renders within FLIP tolerances, and reports grades, hints and diff images. Includes the public exercise sheets.")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "shadergrade maintainers <shadergrade@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Loaded by libEGL and OSMesa at run time, so no linked library names them.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

@@ -1,6 +1,7 @@
 # The two commands of the README:
 #   make check   install what is missing, build, and check student/sheet1
 #   make test    install what is missing, build, and run every test
+#   make package a .deb of the command and the public sheets, in build/
 # and the sanitizer checks of CI (clang; one build folder serves both):
 #   make sanitize   the unit tests and the fuzz regressions under ASan and UBSan
 #   make fuzz       each fuzzer for FUZZ_SECONDS, FUZZ_JOBS of them at once
@@ -20,7 +21,7 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all setup build check test bench clean sanitize fuzz
+.PHONY: all setup build check test bench clean sanitize fuzz package
 
 all: build
 
@@ -68,6 +69,12 @@ fuzz:
 	$(MAKE) $(SANITIZE_BUILD)/Makefile
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target $(FUZZERS:%=%_fuzz)
 	$(SANITIZER_ENV) tests/fuzz/run_fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS) $(FUZZ_JOBS) $(FUZZERS)
+
+# build/shadergrade_<version>_<arch>.deb for this release (apt-get install ./build/shadergrade_*.deb)
+package: build
+	cmake --build $(BUILD) --target shadergrade-package-data
+	cd $(BUILD) && cpack -G DEB
+	@ls -l $(BUILD)/shadergrade_*.deb
 
 bench: build
 	$(BUILD)/bin/check_bench

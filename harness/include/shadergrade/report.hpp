@@ -46,7 +46,9 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                             const ImageIndex& images, const TerminalOptions& options);
 
 // Gradescope's results.json layout: top-level score, tests[] with name,
-// score, max_score, status, output (one test per task).
+// score, max_score, status, output and visibility: one test per task, and
+// for a task with hidden scenes a second one with those scenes and their
+// share of the points, shown to students after publication.
 nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sheet,
                                   const ImageIndex& images);
 

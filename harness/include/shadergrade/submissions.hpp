@@ -90,6 +90,12 @@ Result<std::filesystem::path> unpack_submission(const Submission& s,
                                                 const std::filesystem::path& work_dir,
                                                 const UnpackLimits& limits = {});
 
+// Writes every file below `folder` into the .zip `zip`, named relative to
+// the folder, in name order, with owner-executable files kept executable
+// (0755, else 0644) and no timestamps, so the same folder gives the same
+// bytes.
+Diagnostics write_zip(const std::filesystem::path& folder, const std::filesystem::path& zip);
+
 // XXH64 (hex) over the sorted relative paths and the bytes of every regular
 // file below `folder`, symlinks not followed and ignored: the key of a results
 // journal, so that a changed submission is graded again while an untouched

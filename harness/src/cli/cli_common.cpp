@@ -26,17 +26,38 @@ bool use_color(const std::string& mode) {
   return std::getenv("NO_COLOR") == nullptr && isatty(STDOUT_FILENO) != 0;
 }
 
-std::string default_sheet() {
-  const std::string first = "exercises/sheet1";
+namespace {
+
+// sheet1 in `exercises`, or the only sheet there; "" when neither.
+std::string sheet_in(const std::filesystem::path& exercises) {
   std::error_code ec;
-  if (std::filesystem::exists(first + "/sheet.toml", ec)) return first;
+  const std::filesystem::path first = exercises / "sheet1";
+  if (std::filesystem::exists(first / "sheet.toml", ec)) return first.generic_string();
   std::vector<std::string> found;
-  for (const auto& entry : std::filesystem::directory_iterator("exercises", ec)) {
+  for (const auto& entry : std::filesystem::directory_iterator(exercises, ec)) {
     if (std::filesystem::exists(entry.path() / "sheet.toml", ec)) {
       found.push_back(entry.path().generic_string());
     }
   }
-  return found.size() == 1 ? found.front() : first;
+  return found.size() == 1 ? found.front() : "";
+}
+
+}  // namespace
+
+std::string default_sheet() {
+  if (std::string here = sheet_in("exercises"); !here.empty()) return here;
+  // The installed command (the .deb: bin/shadergrade and
+  // share/shadergrade/exercises) run outside a repository or kit.
+  std::error_code ec;
+  if (!std::filesystem::exists("exercises", ec)) {
+    const auto bin = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+    if (!ec) {
+      if (std::string installed = sheet_in(bin.parent_path() / "share/shadergrade/exercises");
+          !installed.empty())
+        return installed;
+    }
+  }
+  return "exercises/sheet1";
 }
 
 void add_common(CLI::App* app, CommonOptions& common) {

@@ -39,7 +39,8 @@ bool use_color(const std::string& mode);
 
 // The sheet a command grades when --sheet is not given: exercises/sheet1, or
 // where that is absent the only sheet under exercises/ (a student kit of
-// another sheet holds just that one).
+// another sheet holds just that one); with no exercises/ here, the same in
+// the installed sheets (PREFIX/share/shadergrade/exercises).
 std::string default_sheet();
 
 struct CommonOptions {

@@ -122,10 +122,16 @@ struct Codec {
 
 std::string plugin_path() {
   if (const char* env = std::getenv("SHADERGRADE_OIIO_PLUGIN"); env && *env) return env;
-  // Beside the executable (the build puts both in bin/), else where it was built.
+  // Beside the executable (the build puts both in bin/), in the installed
+  // layout (bin/ and lib/shadergrade/), else where it was built.
   std::error_code ec;
-  const fs::path beside = fs::read_symlink("/proc/self/exe", ec).parent_path() / kPluginName;
-  if (!ec && fs::exists(beside, ec)) return beside.string();
+  const fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  if (!ec) {
+    for (const fs::path& candidate :
+         {bin / kPluginName, bin.parent_path() / "lib" / "shadergrade" / kPluginName}) {
+      if (fs::exists(candidate, ec)) return candidate.string();
+    }
+  }
   return SHADERGRADE_OIIO_PLUGIN;
 }
 

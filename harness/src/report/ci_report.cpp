@@ -1,5 +1,6 @@
 // What CI servers read: JUnit XML (GitLab, Jenkins and most others render
 // it), and on GitHub Actions workflow commands and a step summary.
+#include <algorithm>
 #include <sstream>
 
 #include "report_text.hpp"

@@ -3,6 +3,7 @@
 // write_scene_images made), the style and the few lines of script are
 // inline, so the page can be mailed, uploaded as a CI artifact or opened
 // from a zip without its folder.
+#include <algorithm>
 #include <map>
 #include <sstream>
 

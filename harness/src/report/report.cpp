@@ -296,6 +296,36 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
   return out.str();
 }
 
+namespace {
+
+// One Gradescope test: the task's verdict line, its messages when asked,
+// and the lines of `scenes`.
+std::string gradescope_output(const TaskResult& task, const Tolerance& tolerance,
+                              const std::vector<const SceneResult*>& scenes, bool with_messages,
+                              const ImageIndex& images) {
+  std::ostringstream output;
+  int passed = 0;
+  for (const SceneResult* scene : scenes) passed += scene->passed ? 1 : 0;
+  output << verdict_name(task.verdict) << ": " << passed << " of " << scenes.size()
+         << " scenes pass\n";
+  if (with_messages) {
+    for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
+  }
+  for (const SceneResult* scene : scenes) {
+    if (!scene->rendered) continue;
+    output << (scene->passed ? "pass " : "FAIL ") << scene->scene_id << ": ";
+    if (!scene->passed && scene->mistake) output << scene->mistake->hint << " ";
+    if (!scene->passed) output << describe_difference(*scene, tolerance) << " ";
+    output << scene_statistics(*scene, tolerance) << "\n";
+    if (auto it = images.find(scene_key(task, *scene)); it != images.end()) {
+      output << "  diff image: " << display_path(it->second.strip) << "\n";
+    }
+  }
+  return output.str();
+}
+
+}  // namespace
+
 nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sheet,
                                   const ImageIndex& images) {
   nlohmann::json tests = nlohmann::json::array();
@@ -303,34 +333,63 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
   for (const auto& task : result.tasks) {
     const TaskSpec* spec = sheet.find_task(task.task_id);
     const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
-    std::ostringstream output;
-    output << verdict_name(task.verdict) << ": " << task.scenes_passed() << " of "
-           << task.scenes.size() << " scenes pass\n";
-    for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
-    for (const auto& scene : task.scenes) {
-      if (!scene.rendered) continue;
-      output << (scene.passed ? "pass " : "FAIL ") << scene.scene_id << ": ";
-      if (!scene.passed && scene.mistake) output << scene.mistake->hint << " ";
-      if (!scene.passed) output << describe_difference(scene, tolerance) << " ";
-      output << scene_statistics(scene, tolerance) << "\n";
-      if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
-        output << "  diff image: " << display_path(it->second.strip) << "\n";
-      }
+    std::vector<const SceneResult*> visible, hidden;
+    for (const auto& scene : task.scenes) (scene.hidden ? hidden : visible).push_back(&scene);
+    // A task with hidden scenes is two tests: Gradescope shows the hidden
+    // scenes' one to students only once the grades are published. The
+    // points split as the scenes do (each scene is worth the same).
+    const std::size_t total = task.scenes.size();
+    int visible_passed = 0;
+    for (const SceneResult* scene : visible) visible_passed += scene->passed ? 1 : 0;
+    const double visible_max =
+        hidden.empty() || total == 0 ? task.max_points
+                                     : task.max_points * static_cast<double>(visible.size()) /
+                                           static_cast<double>(total);
+    const double visible_points =
+        hidden.empty() || total == 0
+            ? task.points
+            : std::min(task.points, task.max_points * visible_passed / static_cast<double>(total));
+    auto test = [&](const std::string& name, double score, double max_score,
+                    const std::string& output, const char* visibility) {
+      tests.push_back({
+          {"name", name},
+          {"number", std::to_string(number++)},
+          {"score", score},
+          {"max_score", max_score},
+          {"status", task.verdict == Verdict::pass ? "passed" : "failed"},
+          {"output", output},
+          {"tags", nlohmann::json::array({verdict_name(task.verdict)})},
+          {"visibility", visibility},
+      });
+    };
+    test(task.task_id + ": " + task.title, visible_points, visible_max,
+         gradescope_output(task, tolerance, visible, /*with_messages=*/true, images), "visible");
+    if (!hidden.empty()) {
+      test(task.task_id + ": " + task.title + " (hidden scenes)",
+           std::max(0.0, task.points - visible_points), task.max_points - visible_max,
+           gradescope_output(task, tolerance, hidden, /*with_messages=*/false, images),
+           "after_published");
     }
-    tests.push_back({
-        {"name", task.task_id + ": " + task.title},
-        {"number", std::to_string(number++)},
-        {"score", task.points},
-        {"max_score", task.max_points},
-        {"status", task.verdict == Verdict::pass ? "passed" : "failed"},
-        {"output", output.str()},
-        {"tags", nlohmann::json::array({verdict_name(task.verdict)})},
-        {"visibility", "visible"},
-    });
   }
   std::ostringstream summary;
   for (const auto& d : result.diagnostics) summary << d.to_string() << "\n";
-  summary << "Total " << points(result.score()) << " / " << points(result.max_score());
+  // The total names only what students may see before publication.
+  double shown = 0, shown_max = 0;
+  bool any_hidden = false;
+  for (const auto& test : tests) {
+    if (test["visibility"] != "visible") {
+      any_hidden = true;
+      continue;
+    }
+    shown += test["score"].get<double>();
+    shown_max += test["max_score"].get<double>();
+  }
+  if (any_hidden) {
+    summary << "Public scenes: " << points(shown) << " / " << points(shown_max)
+            << " (the hidden scenes' results appear when the grades are published)";
+  } else {
+    summary << "Total " << points(result.score()) << " / " << points(result.max_score());
+  }
   if (!result.renderer.empty()) {
     summary << "\nRendered by " << result.renderer;
     if (!result.backend.name.empty()) summary << " (" << backend_label(result.backend) << ")";

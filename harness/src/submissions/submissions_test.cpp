@@ -758,3 +758,42 @@ TEST(SubmissionHash, AnUnpackedArchiveHashesLikeTheFolderItCameFrom) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(WriteZip, AFolderZippedUnpacksToTheSameFiles) {
+  TempDir t;
+  const fs::path folder = t.path() / "autograder";
+  fs::create_directories(folder / "scripts");
+  write(folder / "run_autograder", "#!/bin/sh\necho hi\n");
+  fs::permissions(folder / "run_autograder", fs::perms::owner_all, fs::perm_options::add);
+  write(folder / "scripts/data.txt", std::string(100000, 'x'));
+  const fs::path zip = t.path() / "autograder.zip";
+  const Diagnostics d = write_zip(folder, zip);
+  ASSERT_TRUE(d.empty()) << d.to_string();
+
+  Submission s;
+  s.id = "zipped";
+  s.source = zip;
+  s.kind = Submission::Kind::zip;
+  auto root = unpack_submission(s, t.path() / "work");
+  ASSERT_TRUE(root) << root.diagnostics().to_string();
+  EXPECT_EQ(read_file(*root / "run_autograder").value_or(""), "#!/bin/sh\necho hi\n");
+  EXPECT_EQ(read_file(*root / "scripts/data.txt").value_or("").size(), 100000u);
+
+  // The same folder gives the same bytes.
+  const fs::path again = t.path() / "again.zip";
+  ASSERT_TRUE(write_zip(folder, again).empty());
+  EXPECT_EQ(read_file(zip), read_file(again));
+}
+
+TEST(WriteZip, AMissingFolderOrUnwritableZipIsAnError) {
+  TempDir t;
+  EXPECT_TRUE(write_zip(t.path() / "nothing", t.path() / "a.zip").has_errors());
+  fs::create_directories(t.path() / "f");
+  EXPECT_TRUE(write_zip(t.path() / "f", t.path() / "no/such/dir/a.zip").has_errors());
+}
+
+}  // namespace
+}  // namespace sg
