@@ -15,7 +15,6 @@
 namespace sg {
 
 using namespace report_text;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -101,13 +100,6 @@ std::string legend_gradient() {
     css += stop;
   }
   return css + ")";
-}
-
-// A data: URL of a PNG file, or "" when it cannot be read.
-std::string png_data_url(const fs::path& file) {
-  if (file.empty()) return "";
-  auto bytes = read_file(file);
-  return bytes ? "data:image/png;base64," + base64(*bytes) : std::string();
 }
 
 // The lines of the source files that diagnostics point at, read once each.

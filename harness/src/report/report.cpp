@@ -301,43 +301,20 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
   nlohmann::json tests = nlohmann::json::array();
   int number = 1;
   for (const auto& task : result.tasks) {
-    const TaskSpec* spec = sheet.find_task(task.task_id);
-    const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
-    std::ostringstream output;
-    output << verdict_name(task.verdict) << ": " << task.scenes_passed() << " of "
-           << task.scenes.size() << " scenes pass\n";
-    for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
-    for (const auto& scene : task.scenes) {
-      if (!scene.rendered) continue;
-      output << (scene.passed ? "pass " : "FAIL ") << scene.scene_id << ": ";
-      if (!scene.passed && scene.mistake) output << scene.mistake->hint << " ";
-      if (!scene.passed) output << describe_difference(scene, tolerance) << " ";
-      output << scene_statistics(scene, tolerance) << "\n";
-      if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
-        output << "  diff image: " << display_path(it->second.strip) << "\n";
-      }
-    }
     tests.push_back({
         {"name", task.task_id + ": " + task.title},
         {"number", std::to_string(number++)},
         {"score", task.points},
         {"max_score", task.max_points},
         {"status", task.verdict == Verdict::pass ? "passed" : "failed"},
-        {"output", output.str()},
+        {"output", task_details(task, task_tolerance(sheet, task), images)},
         {"tags", nlohmann::json::array({verdict_name(task.verdict)})},
         {"visibility", "visible"},
     });
   }
-  std::ostringstream summary;
-  for (const auto& d : result.diagnostics) summary << d.to_string() << "\n";
-  summary << "Total " << points(result.score()) << " / " << points(result.max_score());
-  if (!result.renderer.empty()) {
-    summary << "\nRendered by " << result.renderer;
-    if (!result.backend.name.empty()) summary << " (" << backend_label(result.backend) << ")";
-  }
   return {
       {"score", result.score()},
-      {"output", summary.str()},
+      {"output", result_summary(result)},
       {"visibility", "visible"},
       {"stdout_visibility", "visible"},
       {"tests", tests},

@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+
+#include "shadergrade/files.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg::report_text {
 
@@ -39,6 +43,47 @@ std::string scene_statistics(const SceneResult& scene, const Tolerance& toleranc
          format("%.3g", tolerance.max_mean_error) + "), differing " + percent(c.differing_share) +
          " (limit " + percent(tolerance.max_error_share) + "), weighted median " +
          format("%.4f", c.stats.weighted_median) + ", max " + format("%.3f", c.stats.max);
+}
+
+Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task) {
+  const TaskSpec* spec = sheet.find_task(task.task_id);
+  return spec ? spec->tolerance : Tolerance{};
+}
+
+std::string task_details(const TaskResult& task, const Tolerance& tolerance,
+                         const ImageIndex& images) {
+  std::ostringstream output;
+  output << verdict_name(task.verdict) << ": " << task.scenes_passed() << " of "
+         << task.scenes.size() << " scenes pass\n";
+  for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
+  for (const auto& scene : task.scenes) {
+    if (!scene.rendered) continue;
+    output << (scene.passed ? "pass " : "FAIL ") << scene.scene_id << ": ";
+    if (!scene.passed && scene.mistake) output << scene.mistake->hint << " ";
+    if (!scene.passed) output << describe_difference(scene, tolerance) << " ";
+    output << scene_statistics(scene, tolerance) << "\n";
+    if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
+      output << "  diff image: " << display_path(it->second.strip) << "\n";
+    }
+  }
+  return output.str();
+}
+
+std::string result_summary(const CheckResult& result) {
+  std::ostringstream summary;
+  for (const auto& d : result.diagnostics) summary << d.to_string() << "\n";
+  summary << "Total " << points(result.score()) << " / " << points(result.max_score());
+  if (!result.renderer.empty()) {
+    summary << "\nRendered by " << result.renderer;
+    if (!result.backend.name.empty()) summary << " (" << backend_label(result.backend) << ")";
+  }
+  return summary.str();
+}
+
+std::string png_data_url(const std::filesystem::path& file) {
+  if (file.empty()) return "";
+  auto bytes = read_file(file);
+  return bytes ? "data:image/png;base64," + base64(*bytes) : std::string();
 }
 
 }  // namespace sg::report_text

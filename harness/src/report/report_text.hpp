@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "shadergrade/pipeline.hpp"
+#include "shadergrade/report.hpp"
 
 namespace sg::report_text {
 
@@ -26,5 +28,21 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene);
 
 // "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ..."
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance);
+
+// The task's tolerance in the sheet (the default one for a task it lacks).
+Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task);
+
+// A task in full, as Gradescope's and PrairieLearn's output show it: the
+// verdict and scenes passing, the messages, and per scene its verdict, the
+// known mistake's hint, what differs, the statistics and the diff image.
+std::string task_details(const TaskResult& task, const Tolerance& tolerance,
+                         const ImageIndex& images);
+
+// The messages outside any task, the total, and what rendered.
+std::string result_summary(const CheckResult& result);
+
+// A data: URL of a PNG file (one that write_scene_images wrote), or ""
+// when it cannot be read: the HTML report and PrairieLearn embed images so.
+std::string png_data_url(const std::filesystem::path& file);
 
 }  // namespace sg::report_text
