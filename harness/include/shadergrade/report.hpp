@@ -2,6 +2,7 @@
 // results.json, and the diff images (student | reference | heat map).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -78,6 +79,31 @@ std::string github_annotations(const CheckResult& result, std::size_t limit = 10
 // Markdown for $GITHUB_STEP_SUMMARY: the points, a table of the tasks, and
 // the hints of the known mistakes found.
 std::string github_step_summary(const CheckResult& result, const SheetSpec& sheet);
+
+// What GitHub Classroom's autograding reporter reads from a runner, before
+// it is base64-encoded: version 1, status ("pass" when every task passes,
+// "error" when the check could not grade for a reason that is not the
+// student's, else "fail"), max_score, and per task a test with name,
+// status, score, max_score and a short message (at most
+// kClassroomMessageLimit bytes: the reporter prints it in the job's log).
+inline constexpr std::size_t kClassroomMessageLimit = 1000;
+nlohmann::json classroom_results(const CheckResult& result, const SheetSpec& sheet);
+
+// PrairieLearn takes a results.json of at most 1 MiB and fails the whole
+// grading job on a larger one; prairielearn_results stays under this.
+inline constexpr std::size_t kPrairieLearnFileLimit = 1000 * 1000;
+// At most this many failing scenes' diff images are embedded.
+inline constexpr std::size_t kPrairieLearnImageLimit = 8;
+
+// PrairieLearn's external grader results.json: gradable (false only when
+// the check could not grade for a reason that is not the student's),
+// score from 0 to 1, message and output, per task a test with name,
+// description, points, max_points, message and output, and as images the
+// diff images (from `images`) of the first failing scenes as data: URLs,
+// as many as fit into kPrairieLearnFileLimit once dumped, up to
+// kPrairieLearnImageLimit. The output says when some are left out.
+nlohmann::json prairielearn_results(const CheckResult& result, const SheetSpec& sheet,
+                                    const ImageIndex& images);
 
 // The whole result, machine-readable (what a batch reads back from each
 // child): per task its verdict, points and messages, per scene whether it

@@ -13,6 +13,7 @@
 #include "relaunch.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg::cli {
 
@@ -59,6 +60,24 @@ void report_to_github(const CheckResult& result, const SheetSpec& sheet) {
   }
 }
 
+// The files learning platforms read (--classroom, --prairielearn); false
+// when one cannot be written. Invalid UTF-8 from a student's file becomes
+// U+FFFD rather than an exception.
+bool write_platform_results(const CheckResult& result, const SheetSpec& sheet,
+                            const ImageIndex& images, const CheckRun& run) {
+  auto text = [](const nlohmann::json& json) {
+    return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  };
+  // The reporter takes the runner's result from a step output, one line:
+  // base64 without a newline, as `echo "result=$(cat FILE)"` passes it on.
+  if (!run.classroom.empty() &&
+      !write_output(run.classroom, base64(text(classroom_results(result, sheet))))) {
+    return false;
+  }
+  return run.prairielearn.empty() ||
+         write_output(run.prairielearn, text(prairielearn_results(result, sheet, images)) + "\n");
+}
+
 }  // namespace
 
 int check_student(Grader& grader, const CheckRun& run) {
@@ -82,6 +101,8 @@ int check_student(Grader& grader, const CheckRun& run) {
   }();
   if (result.tasks.empty() && result.diagnostics.has_errors()) {
     print_diagnostics(result.diagnostics);
+    // A platform waiting for its file gets one that says the check failed.
+    write_platform_results(result, grader.sheet(), {}, run);
     return kExitSetup;
   }
 
@@ -130,6 +151,7 @@ int check_student(Grader& grader, const CheckRun& run) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!write_output(run.json, json.dump(2) + "\n")) return kExitSetup;
   }
+  if (!write_platform_results(result, grader.sheet(), images, run)) return kExitSetup;
   if (!run.grades.empty()) {
     // The phases' seconds too: a batch benchmark sums them over the students.
     const PhaseTimes& t = grader.times();
@@ -152,6 +174,9 @@ int run_check(CheckOptions opt) {
   auto sheet = load_sheet(opt.common.sheet);
   if (!sheet) {
     print_diagnostics(sheet.diagnostics());
+    CheckResult unread;
+    unread.diagnostics = sheet.diagnostics();
+    write_platform_results(unread, SheetSpec{}, {}, opt.run);
     return kExitSetup;
   }
   print_diagnostics(sheet.diagnostics());
@@ -189,6 +214,12 @@ Command add_check_command(CLI::App& app) {
       ->expected(0, 1);
   cmd->add_option("--junit", opt->run.junit,
                   "write JUnit XML here: a testcase per task and scene, for CI servers");
+  cmd->add_option("--classroom", opt->run.classroom,
+                  "write GitHub Classroom's runner result here (base64 of JSON), for "
+                  "education/autograding-grading-reporter");
+  cmd->add_option("--prairielearn", opt->run.prairielearn,
+                  "write PrairieLearn's external grader results.json here, with the diff "
+                  "images of the first failing scenes");
   cmd->add_flag("--quiet,-q", opt->run.quiet, "print only the tasks' verdicts and the total");
   cmd->add_option("--lang", opt->run.language,
                   "language of task titles, hints and report labels (messages stay English)")

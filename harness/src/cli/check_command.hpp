@@ -23,6 +23,8 @@ struct CheckRun {
   bool html = false;
   std::string html_file;  // default: OUT/report.html
   std::string junit;
+  std::string classroom;     // GitHub Classroom's runner result (base64 of JSON)
+  std::string prairielearn;  // PrairieLearn's results.json
   std::string language = "en";
   bool quiet = false;
   bool github = false;  // on GitHub Actions: annotations and a step summary

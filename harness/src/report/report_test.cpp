@@ -4,7 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
+
+#include "shadergrade/files.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg {
 namespace {
@@ -174,6 +180,231 @@ TEST(TerminalReport, NamesAKnownMistakeOnceAndPointsBackToIt) {
   EXPECT_NE(
       gradescope_results(r, SheetSpec{}, {})["tests"][0]["output"].get<std::string>().find(hint),
       std::string::npos);
+}
+
+}  // namespace
+}  // namespace sg
+
+namespace sg {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The phong task failing two scenes of three with a known mistake, and a
+// third scene with none.
+CheckResult result_with_a_known_mistake() {
+  CheckResult r = sample_result();
+  TaskResult& task = r.tasks[0];
+  task.verdict = Verdict::fail;
+  task.points = 0;
+  SceneResult knot = failing_scene(-0.1, {5, 5, 30, 20});
+  knot.scene_id = "knot";
+  knot.mistake = MistakeMatch{"not-renormalised",
+                              "interpolated normal not renormalised",
+                              "Normalise N in the fragment shader.",
+                              "",
+                              0.001,
+                              0};
+  SceneResult torus = knot;
+  torus.scene_id = "torus";
+  SceneResult cube = failing_scene(0.2, {60, 70, 95, 99});
+  cube.scene_id = "cube";
+  task.scenes.insert(task.scenes.end(), {knot, torus, cube});
+  return r;
+}
+
+TEST(ClassroomResults, HasTheLayoutTheReporterReads) {
+  const nlohmann::json j = classroom_results(sample_result(), SheetSpec{});
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["status"], "fail");  // gamma does not build
+  EXPECT_DOUBLE_EQ(j["max_score"].get<double>(), 20.0);
+  ASSERT_EQ(j["tests"].size(), 2u);
+  const auto& phong = j["tests"][0];
+  EXPECT_EQ(phong["name"], "phong: Phong");
+  EXPECT_EQ(phong["status"], "pass");
+  EXPECT_DOUBLE_EQ(phong["score"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(phong["max_score"].get<double>(), 10.0);
+  EXPECT_EQ(phong["message"], "pass: 1 of 1 scenes pass");
+  const auto& gamma = j["tests"][1];
+  EXPECT_EQ(gamma["status"], "error");
+  EXPECT_DOUBLE_EQ(gamma["score"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(gamma["max_score"].get<double>(), 10.0);
+  EXPECT_EQ(gamma["message"],
+            "error\nstudent/sheet1/gamma.frag:12: error: 'x' : undeclared identifier");
+}
+
+TEST(ClassroomResults, StatusIsPassOnlyWhenEveryTaskPassesAndErrorWhenSetupFailed) {
+  CheckResult r = sample_result();
+  r.tasks.pop_back();
+  EXPECT_EQ(classroom_results(r, SheetSpec{})["status"], "pass");
+
+  for (Verdict v : {Verdict::timeout, Verdict::crash}) {
+    r.tasks[0].verdict = v;
+    EXPECT_EQ(classroom_results(r, SheetSpec{})["tests"][0]["status"], "error");
+    EXPECT_EQ(classroom_results(r, SheetSpec{})["status"], "fail");
+  }
+
+  CheckResult missing = sample_result();
+  missing.tasks[0].reference_missing = true;
+  EXPECT_EQ(classroom_results(missing, SheetSpec{})["status"], "error");
+
+  // A problem outside any task comes as a test of its own, worth nothing.
+  CheckResult broken;
+  broken.diagnostics.error("exercises/sheet1/sheet.toml", 3, "unknown key 'scenez'");
+  const nlohmann::json j = classroom_results(broken, SheetSpec{});
+  EXPECT_EQ(j["status"], "error");
+  EXPECT_DOUBLE_EQ(j["max_score"].get<double>(), 0.0);
+  ASSERT_EQ(j["tests"].size(), 1u);
+  EXPECT_EQ(j["tests"][0]["status"], "error");
+  EXPECT_DOUBLE_EQ(j["tests"][0]["max_score"].get<double>(), 0.0);
+  EXPECT_NE(j["tests"][0]["message"].get<std::string>().find("unknown key 'scenez'"),
+            std::string::npos);
+}
+
+TEST(ClassroomResults, MessageNamesTheFailingScenesAndEachHintOnce) {
+  const nlohmann::json j = classroom_results(result_with_a_known_mistake(), SheetSpec{});
+  const std::string message = j["tests"][0]["message"];
+  EXPECT_EQ(message.rfind("fail: 1 of 4 scenes pass\nFailing scenes: knot, torus and cube\n", 0),
+            0u)
+      << message;
+  const std::string hint = "Hint: Normalise N in the fragment shader.";
+  ASSERT_NE(message.find(hint), std::string::npos) << message;
+  EXPECT_EQ(message.find(hint, message.find(hint) + 1), std::string::npos) << message;
+  // The scene no known mistake explains says what differs.
+  EXPECT_NE(message.find("cube: 2.50% of the pixels differ"), std::string::npos) << message;
+  EXPECT_NE(message.find("lower right"), std::string::npos) << message;
+}
+
+TEST(ClassroomResults, MessageStaysShortAndValidUtf8) {
+  CheckResult r = result_with_a_known_mistake();
+  TaskResult& task = r.tasks[0];
+  for (int i = 0; i < 40; ++i) {
+    task.diagnostics.error("phong.frag", i + 1, "'N' : undeclared identifier");
+  }
+  // A hint of three-byte characters after 0, 1 and 2 bytes: one of them
+  // puts the limit inside a character.
+  for (const std::string pad : {"", "a", "aa"}) {
+    std::string long_hint = pad;
+    while (long_hint.size() < 3000) long_hint += "\xE2\x82\xAC";  // the euro sign
+    task.scenes[1].mistake->hint = long_hint;
+    const std::string message = classroom_results(r, SheetSpec{})["tests"][0]["message"];
+    EXPECT_LE(message.size(), kClassroomMessageLimit);
+    EXPECT_GT(message.size(), kClassroomMessageLimit - 8);
+    EXPECT_EQ(message.substr(message.size() - 3), "...");
+    EXPECT_EQ(valid_utf8(message), message) << pad.size();
+    EXPECT_NE(message.find("phong.frag:3: error"), std::string::npos) << message;
+    EXPECT_EQ(message.find("phong.frag:4: error"), std::string::npos) << message;
+    EXPECT_NE(message.find("(37 more messages in the log)"), std::string::npos) << message;
+  }
+}
+
+TEST(PrairieLearnResults, HasTheLayoutPrairieLearnReads) {
+  const nlohmann::json j = prairielearn_results(sample_result(), SheetSpec{}, {});
+  EXPECT_EQ(j["gradable"], true);
+  EXPECT_DOUBLE_EQ(j["score"].get<double>(), 0.5);
+  EXPECT_EQ(j["message"], "10 / 20 points, 1 of 2 tasks need work");
+  EXPECT_NE(j["output"].get<std::string>().find("Total 10 / 20"), std::string::npos);
+  ASSERT_EQ(j["tests"].size(), 2u);
+  const auto& gamma = j["tests"][1];
+  EXPECT_EQ(gamma["name"], "gamma");
+  EXPECT_EQ(gamma["description"], "Gamma");
+  EXPECT_DOUBLE_EQ(gamma["points"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(gamma["max_points"].get<double>(), 10.0);
+  EXPECT_EQ(gamma["message"].get<std::string>().rfind("error\n", 0), 0u);
+  EXPECT_NE(gamma["output"].get<std::string>().find("gamma.frag:12"), std::string::npos);
+  EXPECT_TRUE(j["images"].is_array());
+  EXPECT_TRUE(j["images"].empty());
+}
+
+TEST(PrairieLearnResults, IsNotGradableOnlyWhenSetupFailed) {
+  CheckResult r = sample_result();
+  r.tasks[1].reference_missing = true;
+  const nlohmann::json j = prairielearn_results(r, SheetSpec{}, {});
+  EXPECT_EQ(j["gradable"], false);
+  EXPECT_NE(j["message"].get<std::string>().find("could not be graded"), std::string::npos);
+  EXPECT_DOUBLE_EQ(prairielearn_results(CheckResult{}, SheetSpec{}, {})["score"].get<double>(),
+                   0.0);
+  EXPECT_EQ(prairielearn_results(CheckResult{}, SheetSpec{}, {})["gradable"], true);
+}
+
+// A fresh folder under the system's temporary folder, removed after.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "sg-report-test-XXXXXX").string();
+    if (::mkdtemp(pattern.data())) path = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+TEST(PrairieLearnResults, EmbedsTheDiffImagesOfTheFirstFailingScenes) {
+  CheckResult r = result_with_a_known_mistake();
+  TaskResult& task = r.tasks[0];
+  for (int i = 0; i < 10; ++i) {
+    SceneResult s = failing_scene(0.1, {0, 0, 10, 10});
+    s.scene_id = "extra-" + std::to_string(i);
+    task.scenes.push_back(s);
+  }
+  ScratchDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  ImageIndex images;
+  ASSERT_FALSE(write_scene_images(r, dir.path, ImagePolicy::all, images).has_errors());
+  const nlohmann::json j = prairielearn_results(r, SheetSpec{}, images);
+  ASSERT_EQ(j["images"].size(), kPrairieLearnImageLimit);
+  // The passing scene "ball" has images too, but only failing ones are embedded.
+  EXPECT_EQ(j["images"][0]["label"].get<std::string>().rfind("phong/knot: your render", 0), 0u)
+      << j["images"][0]["label"];
+  EXPECT_EQ(j["images"][7]["label"].get<std::string>().rfind("phong/extra-4:", 0), 0u);
+  for (const auto& image : j["images"]) {
+    EXPECT_EQ(image["label"].get<std::string>().find("ball"), std::string::npos);
+  }
+  const std::string png = read_file(images["phong/knot"].strip).value_or("");
+  ASSERT_FALSE(png.empty());
+  EXPECT_EQ(j["images"][0]["url"], "data:image/png;base64," + base64(png));
+  EXPECT_NE(j["output"].get<std::string>().find("Diff images of 8 of 13 failing scenes are shown"),
+            std::string::npos)
+      << j["output"];
+}
+
+// An image of noise, which PNG cannot compress.
+Image noise(int width, int height, std::uint32_t seed) {
+  Image image(width, height);
+  for (float& v : image.pixels) {
+    seed = seed * 1664525u + 1013904223u;
+    v = static_cast<float>(seed >> 8) / 16777216.0f;
+  }
+  return image;
+}
+
+TEST(PrairieLearnResults, EmbedsOnlyWhatFitsUnderPrairieLearnsLimit) {
+  CheckResult r = sample_result();
+  TaskResult& task = r.tasks[0];
+  task.verdict = Verdict::fail;
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    SceneResult s = failing_scene(0.1, {0, 0, 10, 10});
+    s.scene_id = "noisy-" + std::to_string(i);
+    s.student = noise(200, 200, 2 * i + 1);
+    s.reference = std::make_shared<const Image>(noise(200, 200, 2 * i + 2));
+    s.comparison.flip = FloatMap(200, 200);
+    task.scenes.push_back(s);
+  }
+  ScratchDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  ImageIndex images;
+  ASSERT_FALSE(write_scene_images(r, dir.path, ImagePolicy::failing, images).has_errors());
+  // Each diff image is some 350 KB of base64: six would be over 2 MB.
+  ASSERT_GT(fs::file_size(images["phong/noisy-0"].strip), 200u * 1000);
+  const nlohmann::json j = prairielearn_results(r, SheetSpec{}, images);
+  EXPECT_LT(j.dump().size(), kPrairieLearnFileLimit);
+  EXPECT_GE(j["images"].size(), 1u);
+  EXPECT_LT(j["images"].size(), 6u);
+  EXPECT_NE(j["output"].get<std::string>().find(
+                "Diff images of " + std::to_string(j["images"].size()) + " of 6 failing scenes"),
+            std::string::npos)
+      << j["output"];
 }
 
 }  // namespace
