@@ -296,43 +296,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
   return out.str();
 }
 
-namespace {
-
-// One Gradescope test: the task's verdict line, its messages when asked,
-// and the lines of `scenes`.
-std::string gradescope_output(const TaskResult& task, const Tolerance& tolerance,
-                              const std::vector<const SceneResult*>& scenes, bool with_messages,
-                              const ImageIndex& images) {
-  std::ostringstream output;
-  int passed = 0;
-  for (const SceneResult* scene : scenes) passed += scene->passed ? 1 : 0;
-  output << verdict_name(task.verdict) << ": " << passed << " of " << scenes.size()
-         << " scenes pass\n";
-  if (with_messages) {
-    for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
-  }
-  for (const SceneResult* scene : scenes) {
-    if (!scene->rendered) continue;
-    output << (scene->passed ? "pass " : "FAIL ") << scene->scene_id << ": ";
-    if (!scene->passed && scene->mistake) output << scene->mistake->hint << " ";
-    if (!scene->passed) output << describe_difference(*scene, tolerance) << " ";
-    output << scene_statistics(*scene, tolerance) << "\n";
-    if (auto it = images.find(scene_key(task, *scene)); it != images.end()) {
-      output << "  diff image: " << display_path(it->second.strip) << "\n";
-    }
-  }
-  return output.str();
-}
-
-}  // namespace
-
 nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sheet,
                                   const ImageIndex& images) {
   nlohmann::json tests = nlohmann::json::array();
   int number = 1;
   for (const auto& task : result.tasks) {
-    const TaskSpec* spec = sheet.find_task(task.task_id);
-    const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
+    const Tolerance tolerance = task_tolerance(sheet, task);
     std::vector<const SceneResult*> visible, hidden;
     for (const auto& scene : task.scenes) (scene.hidden ? hidden : visible).push_back(&scene);
     // A task with hidden scenes is two tests: Gradescope shows the hidden
@@ -362,17 +331,17 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
           {"visibility", visibility},
       });
     };
-    test(task.task_id + ": " + task.title, visible_points, visible_max,
-         gradescope_output(task, tolerance, visible, /*with_messages=*/true, images), "visible");
-    if (!hidden.empty()) {
-      test(task.task_id + ": " + task.title + " (hidden scenes)",
-           std::max(0.0, task.points - visible_points), task.max_points - visible_max,
-           gradescope_output(task, tolerance, hidden, /*with_messages=*/false, images),
-           "after_published");
+    if (hidden.empty()) {
+      test(task.task_id + ": " + task.title, task.points, task.max_points,
+           task_details(task, tolerance, images), "visible");
+      continue;
     }
+    test(task.task_id + ": " + task.title, visible_points, visible_max,
+         task_details(task, tolerance, images, SceneSelection::public_only), "visible");
+    test(task.task_id + ": " + task.title + " (hidden scenes)",
+         std::max(0.0, task.points - visible_points), task.max_points - visible_max,
+         task_details(task, tolerance, images, SceneSelection::hidden_only), "after_published");
   }
-  std::ostringstream summary;
-  for (const auto& d : result.diagnostics) summary << d.to_string() << "\n";
   // The total names only what students may see before publication.
   double shown = 0, shown_max = 0;
   bool any_hidden = false;
@@ -384,19 +353,13 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
     shown += test["score"].get<double>();
     shown_max += test["max_score"].get<double>();
   }
-  if (any_hidden) {
-    summary << "Public scenes: " << points(shown) << " / " << points(shown_max)
-            << " (the hidden scenes' results appear when the grades are published)";
-  } else {
-    summary << "Total " << points(result.score()) << " / " << points(result.max_score());
-  }
-  if (!result.renderer.empty()) {
-    summary << "\nRendered by " << result.renderer;
-    if (!result.backend.name.empty()) summary << " (" << backend_label(result.backend) << ")";
-  }
+  const std::string total =
+      any_hidden ? "Public scenes: " + points(shown) + " / " + points(shown_max) +
+                       " (the hidden scenes' results appear when the grades are published)"
+                 : "";
   return {
       {"score", result.score()},
-      {"output", summary.str()},
+      {"output", result_summary(result, total)},
       {"visibility", "visible"},
       {"stdout_visibility", "visible"},
       {"tests", tests},
