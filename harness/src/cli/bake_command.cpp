@@ -213,8 +213,10 @@ Command add_bake_command(CLI::App& app) {
       "islands are filled from the nearest covered texel.\n\n"
       "Examples:\n  shadergrade bake --sheet exercises/sheet1\n"
       "  shadergrade bake rock-high.obj rock-low.obj -o rock-normal.png --size 2048");
-  cmd->add_option("HIGH.obj LOW.obj", opt->meshes,
-                  "bake a normal map from HIGH onto LOW's UV layout instead");
+  // A positional name may not hold a space (CLI11 2.4 refuses it); the
+  // help shows the two files as the type.
+  cmd->add_option("meshes", opt->meshes, "bake a normal map from HIGH onto LOW's UV layout instead")
+      ->type_name("HIGH.obj LOW.obj");
   add_common(cmd, opt->common);
   cmd->add_option("-o,--out", opt->out,
                   "folder for the images (default: the sheet's), or with two meshes the normal "

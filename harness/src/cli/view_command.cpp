@@ -20,6 +20,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <glm/gtc/constants.hpp>
+// GLM 1.0 (Debian testing) asks for this before any of its gtx headers.
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/rotate_vector.hpp>
 #include <iostream>
 #include <memory>
