@@ -102,10 +102,10 @@ std::string preprocessed(EShLanguage language, const std::string& text, int defa
   shader.setStringsWithLengths(strings, lengths, 1);
   glslang::TShader::ForbidIncluder includer;
   std::string out;
-  const bool ok = shader.preprocess(GetDefaultResources(), default_version,
-                                    default_profile(default_version),
-                                    /*forceDefaultVersionAndProfile=*/false,
-                                    /*forwardCompatible=*/false, kMessages, &out, includer);
+  const bool ok =
+      shader.preprocess(GetDefaultResources(), default_version, default_profile(default_version),
+                        /*forceDefaultVersionAndProfile=*/false,
+                        /*forwardCompatible=*/false, kMessages, &out, includer);
   return ok ? out : text;
 }
 

@@ -99,14 +99,14 @@ std::vector<Tok> tokenize(std::string_view t) {
 bool is_identifier(std::string_view s) { return !s.empty() && ident_start(s.front()); }
 
 const std::set<std::string_view> kQualifiers = {
-    "uniform", "in",      "out",           "inout",    "attribute", "varying",  "buffer",
-    "shared",  "const",   "flat",          "smooth",   "noperspective", "centroid", "sample",
-    "patch",   "invariant", "precise",     "highp",    "mediump",   "lowp",     "coherent",
-    "volatile", "restrict", "readonly",    "writeonly", "subroutine"};
+    "uniform",  "in",        "out",      "inout",     "attribute",     "varying",  "buffer",
+    "shared",   "const",     "flat",     "smooth",    "noperspective", "centroid", "sample",
+    "patch",    "invariant", "precise",  "highp",     "mediump",       "lowp",     "coherent",
+    "volatile", "restrict",  "readonly", "writeonly", "subroutine"};
 
 const std::set<std::string_view> kStatementKeywords = {
-    "if", "else", "for", "while", "do", "switch", "case", "default",
-    "return", "break", "continue", "discard", "struct"};
+    "if",      "else",   "for",   "while",    "do",      "switch", "case",
+    "default", "return", "break", "continue", "discard", "struct"};
 
 // Operators of two operands and their precedence, loosest first.
 int binary_precedence(std::string_view op) {

@@ -15,16 +15,16 @@ const DeclaredVariable* global(const SyntaxFacts& f, const std::string& name) {
 
 TEST(SyntaxScan, FindsEveryGlobalWithItsQualifiers) {
   const SyntaxFacts f = scan_syntax(
-      "#version 330 core\n"                                       // 1
-      "layout(location = 1) in vec3 aNormal;\n"                   // 2
-      "in vec3 aPosition, aColor;\n"                              // 3
-      "uniform mat4x4 uModel;\n"                                  // 4
-      "uniform highp float uWeights[4];\n"                        // 5
-      "flat out int vId;\n"                                       // 6
-      "noperspective out vec2 vUv;\n"                             // 7
-      "uniform sampler2D uNormalMap;\n"                           // 8
-      "const float kPi = 3.14159;\n"                              // 9
-      "vec3 scratch;\n"                                           // 10
+      "#version 330 core\n"                      // 1
+      "layout(location = 1) in vec3 aNormal;\n"  // 2
+      "in vec3 aPosition, aColor;\n"             // 3
+      "uniform mat4x4 uModel;\n"                 // 4
+      "uniform highp float uWeights[4];\n"       // 5
+      "flat out int vId;\n"                      // 6
+      "noperspective out vec2 vUv;\n"            // 7
+      "uniform sampler2D uNormalMap;\n"          // 8
+      "const float kPi = 3.14159;\n"             // 9
+      "vec3 scratch;\n"                          // 10
       "void main() { gl_Position = uModel * vec4(aPosition, 1.0); }\n",
       ShaderStage::vertex);
   ASSERT_NE(global(f, "aNormal"), nullptr);
@@ -49,8 +49,7 @@ TEST(SyntaxScan, VaryingMeansOutputInTheVertexShaderAndInputInTheFragmentShader)
   const std::string text = "varying vec3 vN;\nattribute vec3 aPosition;\nvoid main() {}\n";
   EXPECT_EQ(global(scan_syntax(text, ShaderStage::vertex), "vN")->kind, StorageKind::output);
   EXPECT_EQ(global(scan_syntax(text, ShaderStage::fragment), "vN")->kind, StorageKind::input);
-  EXPECT_EQ(global(scan_syntax(text, ShaderStage::vertex), "aPosition")->kind,
-            StorageKind::input);
+  EXPECT_EQ(global(scan_syntax(text, ShaderStage::vertex), "aPosition")->kind, StorageKind::input);
 }
 
 TEST(SyntaxScan, InterfaceBlocksAreNamedByInstanceOrBlock) {
@@ -74,13 +73,13 @@ TEST(SyntaxScan, InterfaceBlocksAreNamedByInstanceOrBlock) {
 
 TEST(SyntaxScan, UsesAreNamesInCodeNotInDeclarations) {
   const SyntaxFacts f = scan_syntax(
-      "in vec3 vUnused;\n"    // 1
-      "in vec3 vN;\n"         // 2
-      "out vec4 color;\n"     // 3
-      "vec3 shade() {\n"      // 4
-      "  return vN;\n"        // 5
-      "}\n"                   // 6
-      "void main() {\n"       // 7
+      "in vec3 vUnused;\n"               // 1
+      "in vec3 vN;\n"                    // 2
+      "out vec4 color;\n"                // 3
+      "vec3 shade() {\n"                 // 4
+      "  return vN;\n"                   // 5
+      "}\n"                              // 6
+      "void main() {\n"                  // 7
       "  color = vec4(shade(), 1.0);\n"  // 8
       "}\n",
       ShaderStage::fragment);
@@ -108,8 +107,7 @@ TEST(SyntaxScan, DepthCountsOperatorsDeclarationsAndBlocks) {
   std::string sum = "P.x";
   for (int i = 0; i < 99; ++i) sum += " + P.x";
   const SyntaxFacts f = scan_syntax(
-      "void main() {\n  vec3 P = vec3(1.0);\n  float s = " + sum + ";\n}\n",
-      ShaderStage::fragment);
+      "void main() {\n  vec3 P = vec3(1.0);\n  float s = " + sum + ";\n}\n", ShaderStage::fragment);
   EXPECT_EQ(f.max_depth, 5 + 99 + 1);
   EXPECT_EQ(f.deepest_line, 3);
 }
@@ -131,13 +129,13 @@ TEST(SyntaxScan, AMillionOpenParenthesesEndTheScanWithoutACrash) {
 
 TEST(SyntaxScan, LoopsWithoutConditionOrExitAreFound) {
   const SyntaxFacts f = scan_syntax(
-      "void main() {\n"                                  // 1
-      "  for (;;) { }\n"                                 // 2
-      "  while (true) { if (x > 1.0) break; }\n"         // 3
-      "  while ((true)) { x += 1.0; }\n"                 // 4
-      "  do { x += 1.0; } while (true);\n"               // 5
-      "  for (int i = 0; i < 4; ++i) { }\n"              // 6
-      "  for (int i = 0; true; ++i) { discard; }\n"      // 7
+      "void main() {\n"                              // 1
+      "  for (;;) { }\n"                             // 2
+      "  while (true) { if (x > 1.0) break; }\n"     // 3
+      "  while ((true)) { x += 1.0; }\n"             // 4
+      "  do { x += 1.0; } while (true);\n"           // 5
+      "  for (int i = 0; i < 4; ++i) { }\n"          // 6
+      "  for (int i = 0; true; ++i) { discard; }\n"  // 7
       "}\n",
       ShaderStage::fragment);
   EXPECT_EQ(f.endless_loops, (std::vector<int>{2, 4, 5}));

@@ -70,7 +70,8 @@ Diagnostics write_zip(const fs::path& folder, const fs::path& zip) {
     }
   }
   if (archive_write_close(a.get()) != ARCHIVE_OK) {
-    d.error(zip.string(), 0, std::string("cannot finish the zip: ") + archive_error_string(a.get()));
+    d.error(zip.string(), 0,
+            std::string("cannot finish the zip: ") + archive_error_string(a.get()));
   }
   return d;
 }
