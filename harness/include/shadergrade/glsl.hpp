@@ -37,11 +37,12 @@ inline constexpr std::size_t kMaxShaderSourceBytes = 2u << 20;
 inline constexpr int kMaxSyntaxDepth = 1000;
 
 // The most scalar values a shader may keep in local (private) arrays, all
-// of them together: 16384, 64 KiB of 32-bit values. A software renderer
-// keeps them for every pixel it shades at once, and LLVM needs gigabytes to
-// compile an array of millions, so that a larger one would end as a crash
-// or an out-of-memory error depending on the machine.
-inline constexpr long long kMaxPrivateComponents = 16384;
+// of them together: 4096, 16 KiB of 32-bit values. llvmpipe's cost grows
+// with the array (some 2 s of CPU for a task's five scenes at 4000 values,
+// 10 s at 16000), and LLVM needs gigabytes to compile an array of millions,
+// which then ends as a crash or an out-of-memory error depending on the
+// machine. Real shaders' kernels and sample tables hold a few hundred.
+inline constexpr long long kMaxPrivateComponents = 4096;
 
 struct ShaderSource {
   ShaderStage stage = ShaderStage::vertex;

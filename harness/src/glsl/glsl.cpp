@@ -159,7 +159,7 @@ bool report_private_storage(Diagnostics& out, const PreparedStage& p,
             what + ". The renderer keeps local arrays for every pixel it shades at once, so "
                    "the harness accepts at most " +
                 std::to_string(kMaxPrivateComponents) +
-                " values (64 KiB) in a shader's local arrays: make the array smaller, or "
+                " values (16 KiB) in a shader's local arrays: make the array smaller, or "
                 "compute its values where they are needed");
   return false;
 }

@@ -955,3 +955,31 @@ TEST(StageFromPath, ExtensionsAndCompoundGlsl) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+// Local arrays past kMaxPrivateComponents are refused at the largest one's
+// line, whatever the machine; up to it they compile as before.
+TEST(Robustness, LocalArraysOverTheBoundAreAnErrorAtTheirLine) {
+  auto shader = [](const std::string& arrays) {
+    return "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
+           "void main() {\n" +
+           arrays + "  fragColor = vec4(uGamma);\n}\n";
+  };
+  const ValidationResult fits = validate(phong_vert(), shader("  vec4 a[1024];\n"));
+  EXPECT_TRUE(fits.ok()) << fits.diagnostics.to_string();
+  const ValidationResult over =
+      validate(phong_vert(), shader("  vec4 a[1000];\n  float b[200];\n  float big[20000];\n"));
+  EXPECT_FALSE(over.ok());
+  const Diagnostic d = the_one(over.diagnostics, "is a large array");
+  EXPECT_EQ(d.line, 7);
+  EXPECT_NE(d.message.find("'big' is a large array: 20000 values, and the local arrays of this "
+                           "fragment shader hold 24200 in all"),
+            std::string::npos)
+      << d.message;
+  EXPECT_NE(d.message.find("at most 4096"), std::string::npos) << d.message;
+}
+
+}  // namespace
+}  // namespace sg
