@@ -36,6 +36,9 @@ struct HostileCase {
   std::string generate;  // or the generator
   std::string replaces = "phong.frag";
   std::string verdict;
+  // The verdict on renderers that behave otherwise where GLSL leaves the
+  // behaviour open (see cases.toml), or "".
+  std::string verdict_elsewhere;
   std::string message;
 };
 
@@ -59,6 +62,7 @@ std::vector<HostileCase> load_cases() {
     c.generate = t["generate"].value_or(std::string());
     c.replaces = t["replaces"].value_or(c.replaces);
     c.verdict = t["verdict"].value_or(std::string());
+    c.verdict_elsewhere = t["verdict_elsewhere"].value_or(std::string());
     c.message = t["message"].value_or(std::string());
     c.name = c.file.empty() ? c.generate : c.file;
     for (char& ch : c.name) {
@@ -167,7 +171,11 @@ TEST_P(HostileShader, EndsAsTheCorpusSaysAndSpoilsNoOtherTask) {
   for (const auto& m : tasks["phong"].at("messages")) messages += m.get<std::string>() + "\n";
 
   const std::string verdict = tasks["phong"].at("verdict").get<std::string>();
-  EXPECT_EQ(verdict, c.verdict) << c.name << "\n" << messages << r.output;
+  if (verdict != c.verdict && !c.verdict_elsewhere.empty()) {
+    EXPECT_EQ(verdict, c.verdict_elsewhere) << c.name << "\n" << messages << r.output;
+  } else {
+    EXPECT_EQ(verdict, c.verdict) << c.name << "\n" << messages << r.output;
+  }
   EXPECT_NE(messages.find(c.message), std::string::npos)
       << c.name << ": expected the messages to contain\n  " << c.message << "\nbut they are\n"
       << messages;
@@ -178,7 +186,8 @@ TEST_P(HostileShader, EndsAsTheCorpusSaysAndSpoilsNoOtherTask) {
   const fs::path record = fs::path(SHADERGRADE_ARTIFACTS) / "hostile-shaders" / (c.name + ".txt");
   fs::create_directories(record.parent_path());
   std::ofstream(record) << c.name << " " << verdict << " "
-                        << (verdict == c.verdict ? "as-intended" : "NOT-as-intended") << " "
+                        << (verdict == c.verdict || verdict == c.verdict_elsewhere ? "as-intended"
+                                                                                 : "NOT-as-intended") << " "
                         << seconds << "\n";
 }
 

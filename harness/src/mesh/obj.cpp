@@ -25,9 +25,11 @@ namespace sg {
 
 namespace {
 
-// The first "line <n>" in one of tinyobjloader's messages, or 0.
+// The first "line <n>" in one of tinyobjloader's messages, or 0. Its
+// release candidate 10 writes "line 6", rc13 (Debian 13 on) "Line 6".
 int line_in_message(std::string_view message) {
-  const std::size_t at = message.find("line ");
+  std::size_t at = message.find("line ");
+  if (const std::size_t upper = message.find("Line "); upper < at) at = upper;
   if (at == std::string_view::npos) return 0;
   int line = 0;
   for (std::size_t i = at + 5; i < message.size() && message[i] >= '0' && message[i] <= '9'; ++i) {

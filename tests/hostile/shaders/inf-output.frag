@@ -31,5 +31,8 @@ void main() {
 
     vec3 color = uAmbient * kd + uLightColor * (diffuse + specular);
     float zero = uShininess * 0.0;
-    fragColor = vec4(color / zero, 1.0);
+    // GLSL leaves x / 0.0 undefined: llvmpipe gives infinity up to Mesa 22
+    // and arbitrary finite values from Mesa 25 on. An infinity made from its
+    // bits is one on every renderer, as a student's division by zero is on most.
+    fragColor = vec4(color * uintBitsToFloat(0x7f800000u) * max(zero, 1.0), 1.0);
 }
