@@ -42,6 +42,15 @@ bool wait_for(const std::function<bool()>& ready, std::chrono::seconds limit = 2
 class Viewer : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
+    // A build without OSMesa (Mesa 25.1 removed it) has only EGL to view with.
+    if (GetParam() == "osmesa") {
+      CommandResult probe = run_shadergrade(
+          "check --student reference/sheet1 --task gamma --backend osmesa --images none --out '" +
+          out_.path().string() + "'");
+      if (probe.output.find("this build has no OSMesa backend") != std::string::npos) {
+        GTEST_SKIP() << probe.output;
+      }
+    }
     display_ = ":" + std::to_string(70 + getpid() % 200);
     xvfb_ = start("exec Xvfb " + display_ + " -screen 0 800x600x24 -nolisten tcp");
     ASSERT_GT(xvfb_, 0);
