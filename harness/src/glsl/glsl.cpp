@@ -184,7 +184,9 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
     // runs out of stack (Mesa 22 crashes on a sum of some 15000 terms), so
     // such a shader would crash the grader instead of getting a verdict.
     out.error(p.source->path, facts.deepest_line,
-              "this expression nests " + std::to_string(facts.max_depth) +
+              "this expression nests " +
+                  std::string(facts.depth_is_lower_bound ? "more than " : "") +
+                  std::to_string(facts.max_depth) +
                   " levels deep (operators, calls and blocks inside each other); GPU drivers' "
                   "compilers recurse once per level and may run out of stack, so the harness "
                   "accepts at most " +

@@ -22,6 +22,7 @@ struct StageFacts {
   std::map<std::string, int> used;
   int max_depth = 0;
   int deepest_line = 0;
+  bool depth_is_lower_bound = false;
   std::vector<int> endless_loops;
   std::vector<PrivateArray> private_arrays;
   // compile_stage with link_alone: the stage linked as a program by itself.

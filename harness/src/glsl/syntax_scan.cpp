@@ -13,9 +13,11 @@ namespace sg::glsl {
 namespace {
 
 // Past this many nested expressions or statements the scanner stops
-// descending into a function (glslang's own parser gives up far sooner), so
-// that text made of a million "(" cannot exhaust its stack.
-constexpr int kMaxNesting = 20000;
+// descending into a function, so that text made of a million "(" cannot
+// exhaust its stack, even a default 8 MB one under AddressSanitizer. The
+// depth it then reports is a lower bound, twice the largest the checks
+// accept (kMaxSyntaxDepth).
+constexpr int kMaxNesting = 2 * kMaxSyntaxDepth;
 
 struct Tok {
   std::string_view text;
@@ -567,6 +569,7 @@ class Scanner {
       compound(3);
     } catch (const TooDeep&) {
       note(kMaxNesting, line_here());
+      facts_.depth_is_lower_bound = true;
     }
     end_ = saved_end;
     pos_ = std::min(close == tokens_.size() ? close : close + 1, end_);

@@ -50,6 +50,7 @@ struct SyntaxFacts {
   // deepest of them.
   int max_depth = 0;
   int deepest_line = 0;
+  bool depth_is_lower_bound = false;  // the scan stopped descending there
   // Lines of loops that cannot end: no condition (or the constant true) and
   // no break, return or discard in the body.
   std::vector<int> endless_loops;

@@ -124,7 +124,14 @@ TEST(SyntaxScan, ParenthesesAddNoDepthButCallsDo) {
 TEST(SyntaxScan, AMillionOpenParenthesesEndTheScanWithoutACrash) {
   const std::string text = "void main() { float x = " + std::string(1000000, '(') + "1.0;\n}\n";
   const SyntaxFacts f = scan_syntax(text, ShaderStage::fragment);
-  EXPECT_GT(f.max_depth, 1000);
+  EXPECT_GT(f.max_depth, kMaxSyntaxDepth);
+  EXPECT_TRUE(f.depth_is_lower_bound);
+  // Under the bound the depth is exact.
+  const SyntaxFacts shallow = scan_syntax(
+      "void main() { float x = " + std::string(100, '(') + "1.0" + std::string(100, ')') + "; }\n",
+      ShaderStage::fragment);
+  EXPECT_FALSE(shallow.depth_is_lower_bound);
+  EXPECT_EQ(shallow.max_depth, 5);
 }
 
 TEST(SyntaxScan, LoopsWithoutConditionOrExitAreFound) {
