@@ -1,5 +1,6 @@
 #include "shadergrade/glsl.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <string_view>
@@ -145,7 +146,7 @@ bool report_private_storage(Diagnostics& out, const PreparedStage& p,
   long long total = 0;
   const glsl::PrivateArray* largest = nullptr;
   for (const glsl::PrivateArray& a : facts.private_arrays) {
-    total += a.components;
+    total = std::min(total + a.components, 1LL << 50);  // each is at most 2^40
     if (largest == nullptr || a.components > largest->components) largest = &a;
   }
   if (largest == nullptr || total <= kMaxPrivateComponents) return true;

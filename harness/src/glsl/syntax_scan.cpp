@@ -163,6 +163,15 @@ long long basic_components(std::string_view type) {
   return 0;
 }
 
+// Sizes multiply without overflow: past 2^40 values an array is too large
+// for any check to care how much.
+constexpr long long kSizeCap = 1LL << 40;
+long long times(long long a, long long b) {
+  if (a <= 0 || b <= 0) return 0;
+  return a > kSizeCap / b ? kSizeCap : std::min(a * b, kSizeCap);
+}
+long long plus(long long a, long long b) { return std::min(a + b, kSizeCap); }
+
 // A node's height in the syntax tree and the line of its deepest node.
 struct Height {
   int height = 0;
@@ -340,7 +349,7 @@ class Scanner {
         const auto n = constant_int(open + 1, close);
         if (n) {
           spelling += std::to_string(*n);
-          product = product > 0 ? product * std::max(0LL, *n) : 0;
+          product = times(product, *n);
         } else {
           for (std::size_t i = open + 1; i < close; ++i) spelling += tokens_[i].text;
           product = 0;
@@ -416,7 +425,7 @@ class Scanner {
           ++pos_;
           std::string spelled;
           const long long m = array_suffix(spelled);
-          size += per * (n > 0 ? n : 1) * (spelled.empty() ? 1 : m);
+          size = plus(size, times(times(per, n > 0 ? n : 1), spelled.empty() ? 1 : m));
           if (!accept(",")) break;
         }
       }
@@ -487,7 +496,7 @@ class Scanner {
       for (std::size_t i = 0; i < type_array.size(); ++i) {
         if (type_array[i] != '[') continue;
         const long long n = std::atoll(type_array.c_str() + i + 1);
-        type_elements = n > 0 && type_elements > 0 ? type_elements * n : 0;
+        type_elements = times(type_elements, n);
       }
     }
     Height initialisers;
@@ -497,7 +506,7 @@ class Scanner {
       const int line = line_here();
       ++pos_;
       std::string spelled = base + type_array;
-      const long long elements = array_suffix(spelled) * type_elements;
+      const long long elements = times(array_suffix(spelled), type_elements);
       const bool is_array = spelled.find('[') != std::string::npos;
       if (accept("=")) {
         const std::size_t from = pos_;
@@ -520,7 +529,7 @@ class Scanner {
         v.line = line;
         facts_.globals.push_back(std::move(v));
       } else if (is_array && q.storage.empty() && per > 0 && elements > 0) {
-        facts_.private_arrays.push_back({name, line, per * elements});
+        facts_.private_arrays.push_back({name, line, times(per, elements)});
       }
       if (!accept(",")) break;
     }

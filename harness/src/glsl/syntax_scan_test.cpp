@@ -169,6 +169,16 @@ TEST(SyntaxScan, LocalArraysAreCountedInValues) {
   EXPECT_EQ(f.private_arrays[2].components, 50);
 }
 
+TEST(SyntaxScan, HugeArraySizesSaturateInsteadOfOverflowing) {
+  const SyntaxFacts f = scan_syntax(
+      "void main() { float a[4000000000][4000000000][4000000000]; "
+      "float b[99999999999999999999999]; }\n",
+      ShaderStage::fragment);
+  ASSERT_EQ(f.private_arrays.size(), 2u);
+  EXPECT_EQ(f.private_arrays[0].components, 1LL << 40);
+  EXPECT_GT(f.private_arrays[1].components, kMaxPrivateComponents);
+}
+
 TEST(SyntaxScan, MalformedTextGivesWhatCanBeFound) {
   const SyntaxFacts f = scan_syntax(
       "uniform vec4 uKd;\n"
