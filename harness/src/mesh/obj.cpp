@@ -26,17 +26,21 @@ namespace sg {
 namespace {
 
 // The first "line <n>" in one of tinyobjloader's messages, or 0. Its
-// release candidate 10 writes "line 6", rc13 (Debian 13 on) "Line 6".
+// release candidate 10 writes "line 6", rc13 (Debian 13 on) "... `f' line
+// (e.g. ...). Line 6)": the first "line" followed by digits, in either case.
 int line_in_message(std::string_view message) {
-  std::size_t at = message.find("line ");
-  if (const std::size_t upper = message.find("Line "); upper < at) at = upper;
-  if (at == std::string_view::npos) return 0;
-  int line = 0;
-  for (std::size_t i = at + 5; i < message.size() && message[i] >= '0' && message[i] <= '9'; ++i) {
-    line = line * 10 + (message[i] - '0');
-    if (line > 100'000'000) return 0;
+  for (std::size_t at = 0; at + 5 < message.size(); ++at) {
+    const std::string_view word = message.substr(at, 5);
+    if (word != "line " && word != "Line ") continue;
+    int line = 0;
+    std::size_t i = at + 5;
+    for (; i < message.size() && message[i] >= '0' && message[i] <= '9'; ++i) {
+      line = line * 10 + (message[i] - '0');
+      if (line > 100'000'000) return 0;
+    }
+    if (i > at + 5) return line;
   }
-  return line;
+  return 0;
 }
 
 std::vector<std::string> split_lines(const std::string& text) {
