@@ -177,6 +177,21 @@ TEST(CheckCommand, ACrashDuringATaskIsACrashAndTheOtherTasksAreStillGraded) {
   }
 }
 
+// What the crash handler settles when the memory limit was nearly reached:
+// the task is an error that names the limit, the others are graded.
+TEST(CheckCommand, ATaskSettledAsOutOfMemoryIsAnErrorNamingTheLimit) {
+  TempDir out;
+  CommandResult r = run_shadergrade(
+      "check --color never --student reference/sheet1 --settled phong=oom:1024 --out '" +
+      out.path().string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("phong      ERROR   0 / 10 points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ran out of memory (limit 1024 MiB) while compiling or drawing"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("gamma      PASS"), std::string::npos) << r.output;
+}
+
 TEST(CheckCommand, ABrokenReferenceSolutionIsASetupError) {
   TempDir sheet, reference, out;
   copy_sheet1(sheet.path());
