@@ -263,6 +263,22 @@ class Scanner {
     }
   }
 
+  // Runs `body` on what the bracket at pos_ encloses, with parsing stopped
+  // at its close, then leaves pos_ past the close (at the end when it has
+  // none). Every bracketed part is read so, so that a mistake inside one
+  // never spills out of it.
+  template <class Body>
+  void inside_bracket(Body&& body) {
+    const std::size_t open = pos_;
+    const std::size_t close = match_[open] == kNoMatch ? end_ : std::min(match_[open], end_);
+    const std::size_t saved_end = end_;
+    end_ = close;
+    ++pos_;
+    body();
+    end_ = saved_end;
+    pos_ = std::min(close + 1, end_);
+  }
+
   void note(int depth, int line) {
     if (depth <= facts_.max_depth) return;
     facts_.max_depth = depth;
@@ -407,33 +423,28 @@ class Scanner {
     std::string name;
     if (is_identifier(peek())) name = std::string(tokens_[pos_++].text);
     if (peek() != "{") return name;
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = close;
-    ++pos_;
     long long size = 0;
-    while (pos_ < end_) {
-      const std::size_t before = pos_;
-      qualifiers();
-      if (is_identifier(peek())) {
-        std::string member_type = normalised_type(peek());
-        ++pos_;
-        const long long n = array_suffix(member_type);
-        const long long per = components_of(member_type.substr(0, member_type.find('[')));
-        while (is_identifier(peek())) {
+    inside_bracket([&] {
+      while (pos_ < end_) {
+        const std::size_t before = pos_;
+        qualifiers();
+        if (is_identifier(peek())) {
+          std::string member_type = normalised_type(peek());
           ++pos_;
-          std::string spelled;
-          const long long m = array_suffix(spelled);
-          size = plus(size, times(times(per, n > 0 ? n : 1), spelled.empty() ? 1 : m));
-          if (!accept(",")) break;
+          const long long n = array_suffix(member_type);
+          const long long per = components_of(member_type.substr(0, member_type.find('[')));
+          while (is_identifier(peek())) {
+            ++pos_;
+            std::string spelled;
+            const long long m = array_suffix(spelled);
+            size = plus(size, times(times(per, n > 0 ? n : 1), spelled.empty() ? 1 : m));
+            if (!accept(",")) break;
+          }
         }
+        skip_statement();
+        if (pos_ == before) ++pos_;
       }
-      skip_statement();
-      if (pos_ == before) ++pos_;
-    }
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    });
     if (!name.empty()) struct_sizes_[name] = size;
     return name;
   }
@@ -598,21 +609,17 @@ class Scanner {
   // `{ ... }` at pos_, its node at `level`.
   void compound(int level) {
     Nest nest(nesting_);
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = std::min(close, saved_end);
-    ++pos_;
-    bool any = false;
-    while (pos_ < end_) {
-      const std::size_t before = pos_;
-      statement(level + 1);
-      any = true;
-      if (pos_ == before) ++pos_;
-    }
-    if (any) note(level, tokens_[open].line);
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    const int line = line_here();
+    inside_bracket([&] {
+      bool any = false;
+      while (pos_ < end_) {
+        const std::size_t before = pos_;
+        statement(level + 1);
+        any = true;
+        if (pos_ == before) ++pos_;
+      }
+      if (any) note(level, line);
+    });
   }
 
   bool looks_like_declaration() const {
@@ -712,19 +719,15 @@ class Scanner {
     note(level, line);
     note(level + 1, line);
     if (peek() != "(") return;
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = close;
-    ++pos_;
-    statement(level + 1);  // the init, a declaration or expression with its ';'
-    const std::size_t test_from = pos_;
-    if (peek() != ";") note(level + 1 + expression().height, line);
-    const std::size_t test_to = pos_;
-    accept(";");
-    if (pos_ < end_) note(level + 1 + expression().height, line);
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    std::size_t test_from = 0, test_to = 0;
+    inside_bracket([&] {
+      statement(level + 1);  // the init, a declaration or expression with its ';'
+      test_from = pos_;
+      if (peek() != ";") note(level + 1 + expression().height, line);
+      test_to = pos_;
+      accept(";");
+      if (pos_ < end_) note(level + 1 + expression().height, line);
+    });
     const bool forever =
         test_to == test_from || (test_to == test_from + 1 && tokens_[test_from].text == "true");
     const std::size_t body = pos_;
@@ -735,17 +738,12 @@ class Scanner {
   // `(expression)` at pos_, its node at `level`.
   void condition(int level) {
     if (peek() != "(") return;
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = close;
-    ++pos_;
-    if (pos_ < end_) {
-      const Height h = expression();
-      note(level - 1 + h.height, h.line);
-    }
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    inside_bracket([&] {
+      if (pos_ < end_) {
+        const Height h = expression();
+        note(level - 1 + h.height, h.line);
+      }
+    });
   }
 
   // `(true)` or `(((true)))` at pos_.
@@ -860,34 +858,24 @@ class Scanner {
 
   // `[expression]` or `(arguments)` at pos_: the tallest of its contents.
   Height bracketed() {
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = close;
-    ++pos_;
     Height h;
-    if (pos_ < end_) h = expression();
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    inside_bracket([&] {
+      if (pos_ < end_) h = expression();
+    });
     return h;
   }
 
   // `(a, b, c)` of a call at pos_: the tallest argument (the commas here
   // are no operators).
   Height arguments() {
-    const std::size_t open = pos_;
-    const std::size_t close = match_[open] == kNoMatch ? end_ : match_[open];
-    const std::size_t saved_end = end_;
-    end_ = close;
-    ++pos_;
     Height h;
-    while (pos_ < end_) {
-      const std::size_t before = pos_;
-      h = deeper(h, assignment());
-      if (!accept(",") && pos_ == before) ++pos_;
-    }
-    end_ = saved_end;
-    pos_ = std::min(close + 1, end_);
+    inside_bracket([&] {
+      while (pos_ < end_) {
+        const std::size_t before = pos_;
+        h = deeper(h, assignment());
+        if (!accept(",") && pos_ == before) ++pos_;
+      }
+    });
     return h;
   }
 
