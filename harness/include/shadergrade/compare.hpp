@@ -143,4 +143,23 @@ struct FalloffFit {
 FalloffFit fit_falloff(const Image& reference, const Image& test,
                        const std::vector<float>& distance);
 
+// Whether the test image is the reference with the light's part scaled by
+// one factor: test = g ref + h per channel over the pixels lit in both, the
+// offset h being the unscaled ambient's share (h = (1 - g) a with an
+// ambient a from 0 to 0.5), or 0 where the ambient is scaled too. It
+// explains the image when it leaves at most 30% of the RMS difference,
+// under 0.02 and under 15% of the test image's RMS value, and 10% of the
+// test image's own variation (which is 0.02 at least: a flat image is a
+// gain of anything flat), and the gain is at least 15% off 1. A light power (LightPower = 50) or an attenuation
+// that is about constant over a scene's distances draws this.
+struct GainFit {
+  std::int64_t pixels = 0;
+  double gain = 1;
+  double offset[3] = {0, 0, 0};
+  double rms = 0;        // left by the fit
+  double rms_as_is = 0;  // of the difference itself
+  bool explains = false;
+};
+GainFit fit_light_gain(const Image& reference, const Image& test);
+
 }  // namespace sg

@@ -175,5 +175,77 @@ TEST(FitFalloff, AUniformOrRegionalChangeIsNoFalloff) {
   EXPECT_FALSE(fit_falloff(ref, no_ambient, d).explains);
 }
 
+// A lit disc: an ambient part (0.05, 0.03, 0.02) and a light's part.
+Image ambient_and_light(float light_scale) {
+  Image im(128, 128);
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      if (std::hypot(x - 64.0, y - 64.0) >= 57.6) continue;
+      const float light = light_scale * 0.7f * static_cast<float>(x) / 128.0f;
+      const float ambient[3] = {0.05f, 0.03f, 0.02f};
+      const float colour[3] = {1.0f, 0.6f, 0.4f};
+      for (int c = 0; c < 3; ++c) im.pixel(x, y)[c] = ambient[c] + light * colour[c];
+    }
+  return im;
+}
+
+TEST(FitLightGain, FindsTheLightScaledWithOrWithoutItsAmbient) {
+  const Image ref = ambient_and_light(1.0f);
+  // The light's part a third as strong; the ambient as it was.
+  const GainFit dim = fit_light_gain(ref, ambient_and_light(1.0f / 3));
+  EXPECT_TRUE(dim.explains) << dim.rms << " " << dim.rms_as_is;
+  EXPECT_NEAR(dim.gain, 1.0 / 3, 0.01);
+  EXPECT_NEAR(dim.offset[0], (1 - 1.0 / 3) * 0.05, 0.003);
+  // Everything scaled, the ambient too (the whole sum divided, say).
+  Image all = ref;
+  for (float& v : all.pixels) v *= 0.7f;
+  const GainFit whole = fit_light_gain(ref, all);
+  EXPECT_TRUE(whole.explains);
+  EXPECT_NEAR(whole.gain, 0.7, 0.01);
+  EXPECT_NEAR(whole.offset[1], 0.0, 1e-9);
+}
+
+TEST(FitLightGain, AnAmbientChangeAGammaOrALocalChangeIsNoGain) {
+  const Image ref = ambient_and_light(1.0f);
+  EXPECT_FALSE(fit_light_gain(ref, ref).explains);
+  // A little off 1 is not material.
+  EXPECT_FALSE(fit_light_gain(ref, ambient_and_light(0.95f)).explains);
+  // The ambient missing: the same light, less an offset.
+  Image no_ambient = ref;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      float* p = no_ambient.pixel(x, y);
+      const float ambient[3] = {0.05f, 0.03f, 0.02f};
+      if (p[0] > 0)
+        for (int c = 0; c < 3; ++c) p[c] -= ambient[c];
+    }
+  EXPECT_FALSE(fit_light_gain(ref, no_ambient).explains);
+  Image encoded = ref;
+  for (float& v : encoded.pixels) v = std::pow(v, 1 / 2.2f);
+  EXPECT_FALSE(fit_light_gain(ref, encoded).explains);
+  // One region darker, the rest as it was.
+  Image corner = ref;
+  for (int y = 70; y < 128; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int c = 0; c < 3; ++c) corner.pixel(x, y)[c] *= 0.4f;
+  EXPECT_FALSE(fit_light_gain(ref, corner).explains);
+  // A flat colour is no gain of a shaded image, nor of a nearly flat one.
+  Image flat(128, 128), nearly_flat = ref;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x)
+      if (ref.pixel(x, y)[0] > 0)
+        for (int c = 0; c < 3; ++c) flat.pixel(x, y)[c] = 0.3f;
+  for (float& v : nearly_flat.pixels)
+    if (v > 0) v = 0.5f + 0.01f * v;
+  EXPECT_FALSE(fit_light_gain(ref, flat).explains);
+  EXPECT_FALSE(fit_light_gain(nearly_flat, flat).explains);
+  // A brighter ambient is an offset, not a gain: (1 - g) a would need g < 1.
+  Image grey_ambient = ref;
+  for (float& v : grey_ambient.pixels)
+    if (v > 0) v += 0.1f;
+  EXPECT_FALSE(fit_light_gain(ref, grey_ambient).explains);
+}
+
 }  // namespace
 }  // namespace sg
+

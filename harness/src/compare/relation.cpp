@@ -275,4 +275,78 @@ FalloffFit fit_falloff(const Image& reference, const Image& test,
   return fit;
 }
 
+GainFit fit_light_gain(const Image& reference, const Image& test) {
+  GainFit fit;
+  if (reference.empty() || reference.width != test.width || reference.height != test.height) {
+    return fit;
+  }
+  // One pass for the moments per channel; every fit and residual below
+  // follows from them.
+  const float* background = reference.pixel(0, 0);
+  double sr[3] = {0, 0, 0}, st[3] = {0, 0, 0}, srr[3] = {0, 0, 0}, stt[3] = {0, 0, 0},
+         srt[3] = {0, 0, 0};
+  for (int y = 0; y < reference.height; ++y) {
+    for (int x = 0; x < reference.width; ++x) {
+      const float* r = reference.pixel(x, y);
+      const float* t = test.pixel(x, y);
+      if (!fitted(r, t, background)) continue;
+      ++fit.pixels;
+      for (int c = 0; c < 3; ++c) {
+        const double a = display(r[c]), b = display(t[c]);
+        sr[c] += a, st[c] += b, srr[c] += a * a, stt[c] += b * b, srt[c] += a * b;
+      }
+    }
+  }
+  if (fit.pixels < kMinFittedPixels) return fit;
+  const double n = static_cast<double>(fit.pixels);
+  // One gain, an intercept per channel: g from the centred moments.
+  double centred_rt = 0, centred_rr = 0, all_rr = 0, all_rt = 0, all_tt = 0;
+  for (int c = 0; c < 3; ++c) {
+    centred_rt += srt[c] - sr[c] * st[c] / n;
+    centred_rr += srr[c] - sr[c] * sr[c] / n;
+    all_rr += srr[c], all_rt += srt[c], all_tt += stt[c];
+  }
+  if (centred_rr <= 0 || all_rr <= 0) return fit;
+  // The squared residual of t - (g r + h) summed over a channel.
+  auto left_by = [&](double g, const double* h) {
+    double sum = 0;
+    for (int c = 0; c < 3; ++c)
+      sum += stt[c] + g * g * srr[c] + n * h[c] * h[c] - 2 * g * srt[c] - 2 * h[c] * st[c] +
+             2 * g * h[c] * sr[c];
+    return std::max(sum, 0.0);
+  };
+  fit.gain = centred_rt / centred_rr;
+  for (int c = 0; c < 3; ++c) fit.offset[c] = (st[c] - fit.gain * sr[c]) / n;
+  double left = left_by(fit.gain, fit.offset);
+  // And, the ambient scaled with the rest, the gain through the origin.
+  const double origin_gain = all_rt / all_rr;
+  const double no_offset[3] = {0, 0, 0};
+  const double origin_left = left_by(origin_gain, no_offset);
+  // An offset is an unscaled ambient only when (1 - g) a with a in [0, 0.5]
+  // gives it; otherwise the fit through the origin stands.
+  bool offset_is_ambient = true;
+  for (int c = 0; c < 3; ++c) {
+    const double ambient = std::abs(1 - fit.gain) > 1e-6 ? fit.offset[c] / (1 - fit.gain) : 0;
+    offset_is_ambient = offset_is_ambient && ambient >= -0.01 && ambient <= 0.5;
+  }
+  if (!offset_is_ambient || origin_left <= left) {
+    fit.gain = origin_gain;
+    for (double& h : fit.offset) h = 0;
+    left = origin_left;
+  }
+  fit.rms = std::sqrt(left / (3 * n));
+  fit.rms_as_is = std::sqrt(std::max(all_tt - 2 * all_rt + all_rr, 0.0) / (3 * n));
+  const double rms_test = std::sqrt(all_tt / (3 * n));
+  // The shading must carry over: a flat image is "a gain" of any image
+  // whose lit part is about flat too. So the test image varies (by 0.02 at
+  // least), and the fit explains 90% of that variation.
+  double varied = 0;
+  for (int c = 0; c < 3; ++c) varied += stt[c] - st[c] * st[c] / n;
+  const double spread_test = std::sqrt(std::max(varied, 0.0) / (3 * n));
+  fit.explains = fit.gain > 0 && std::abs(std::log(fit.gain)) >= std::log(1.15) &&
+                 fit.rms <= 0.3 * fit.rms_as_is && fit.rms < 0.02 && fit.rms <= 0.15 * rms_test &&
+                 spread_test >= 0.02 && left <= 0.1 * varied;
+  return fit;
+}
+
 }  // namespace sg
