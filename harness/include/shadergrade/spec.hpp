@@ -186,12 +186,14 @@ struct MistakeSpec {
   // A mistake that no single render stands for, because real code varies
   // its constants, recognised by what it does to the image instead:
   // "light-distance-falloff", the light dimmed by any falloff 1 / (a + b d +
-  // c d^2) with the distance to the light (attenuation). Empty for none.
+  // c d^2) with the distance to the light (attenuation); "light-gain", the
+  // light's part scaled by one factor (a light power). Empty for none.
   std::string signature;
 };
 
 // The signatures a catalogue may name.
 inline constexpr const char* kLightDistanceFalloff = "light-distance-falloff";
+inline constexpr const char* kLightGain = "light-gain";
 
 // Reads a mistakes catalogue (reference/<sheet>/mistakes/mistakes.toml); each
 // entry's shaders live in <catalogue folder>/<task>/<id>/ (or its `shaders`

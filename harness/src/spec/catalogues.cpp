@@ -122,10 +122,10 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
     }
     if (const toml::node* signature = e.table->get("signature")) {
       m.signature = signature->value_or(std::string());
-      if (m.signature != kLightDistanceFalloff) {
+      if (m.signature != kLightDistanceFalloff && m.signature != kLightGain) {
         diagnostics.error(shown, spec_detail::line_of(*signature),
                           "'signature' of mistake '" + m.id + "' must be \"" +
-                              kLightDistanceFalloff + "\"");
+                              kLightDistanceFalloff + "\" or \"" + kLightGain + "\"");
       }
     }
     if (const toml::node* textures = e.table->get("textures")) {

@@ -230,7 +230,7 @@ signature = "fog-with-depth"
   ASSERT_FALSE(bad.ok());
   const std::string all = bad.diagnostics().to_string();
   EXPECT_NE(all.find("mistakes.toml:13: error: 'signature' of mistake 'fog' must be "
-                     "\"light-distance-falloff\""),
+                     "\"light-distance-falloff\" or \"light-gain\""),
             std::string::npos)
       << all;
   std::ofstream(file, std::ios::trunc) << R"([[mistake]]
