@@ -29,13 +29,16 @@ const char* verdict_name(Verdict verdict);
 // The known mistake (see MistakeSpec) whose render a failing scene resembles:
 // within the task's tolerance of it, and closer to it than to the reference.
 struct MistakeMatch {
-  std::string id;  // a catalogue id, or two joined by '+' ("blinn+specular-not-gated")
+  std::string id;  // a catalogue id, or several joined by '+' ("blinn+specular-not-gated")
   std::string title;
   std::string hint;
   std::string hint_de;
   double mean_error = 0;  // mean FLIP of the student's render against the mistake's
   double differing_share = 0;
-  std::vector<std::string> parts;  // the catalogue ids: one, or the two of a pair
+  std::vector<std::string> parts;  // the catalogue ids: one, or those of a combination
+  // Other matches whose renders the student's is as near on this scene:
+  // there, their mistakes draw the same.
+  std::vector<MistakeMatch> drawn_the_same;
 };
 
 struct SceneResult {
@@ -52,6 +55,11 @@ struct SceneResult {
   std::string reference_origin;         // "rendered", "cached" or "baked"
   std::optional<MistakeMatch> mistake;  // for a failing scene, when one matches
 };
+
+// For each scene whose match has others that draw the same there, chooses
+// the one the task's other scenes' matches also hold (the first on a tie),
+// and keeps the rest in its `drawn_the_same`.
+void settle_equal_matches(std::vector<SceneResult>& scenes);
 
 struct TaskResult {
   std::string task_id;
@@ -169,7 +177,10 @@ class Grader {
   // The distance from each pixel's surface point to the light, -1 where the
   // mesh does not cover the pixel: rendered by the harness's own probe
   // shaders (written under the cache folder) on the contract's uniforms.
-  Result<std::vector<float>> light_distance(const TaskSpec& task, const SceneSpec& scene);
+  // `per_vertex`: the distance at the vertices, interpolated across each
+  // triangle, as lighting per vertex sees it.
+  Result<std::vector<float>> light_distance(const TaskSpec& task, const SceneSpec& scene,
+                                            bool per_vertex = false);
   // What two known mistakes of a task draw together; an error when their
   // edits conflict or nothing can draw them.
   Result<ReferenceImage> mistake_pair_image(const TaskSpec& task, const MistakeSpec& first,
@@ -178,11 +189,15 @@ class Grader {
   // The known mistake a student's failing render resembles, if any: the
   // render must be within the task's tolerance of the mistake's render and
   // closer to it (by mean FLIP) than to the reference. When no single
-  // mistake matches, pairs of the task's mistakes are tried: their shaders
-  // merged (each mistake's edit of the reference applied together), written
-  // under the cache folder and rendered once (so only with a cache folder,
-  // and only where the mistakes' shaders are present), or their baked images.
-  // A mistake with a signature is also recognised by it (fit_falloff).
+  // mistake matches, pairs of the six mistakes nearest to the student's
+  // render are tried: their shaders merged (each mistake's edit of the
+  // reference applied together), written under the cache folder and
+  // rendered once (so only with a cache folder, and only where the
+  // mistakes' shaders are present), or their baked images. A mistake with a
+  // signature is also recognised by it (fit_falloff), alone or on top of a
+  // single mistake or a pair: the reference's render, or the mistakes',
+  // darkened by a falloff with the distance to the light. Matches that draw
+  // the same here are kept in `drawn_the_same`.
   std::optional<MistakeMatch> diagnose(const TaskSpec& task, const SceneSpec& scene,
                                        const Image& student, const Comparison& against_reference);
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <stdexcept>
 
 namespace sg {
@@ -54,6 +55,60 @@ const Uniform& find(const std::vector<Uniform>& list, const std::string& name) {
   for (const auto& u : list)
     if (u.name == name) return u;
   throw std::runtime_error("no uniform " + name);
+}
+
+MistakeMatch match_of(const std::string& id, double mean) {
+  MistakeMatch m;
+  m.id = id, m.title = id, m.hint = "hint " + id, m.hint_de = "Hinweis " + id;
+  m.mean_error = mean;
+  std::size_t at = 0;
+  while (at <= id.size()) {
+    const std::size_t plus = std::min(id.find('+', at), id.size());
+    m.parts.push_back(id.substr(at, plus - at));
+    at = plus + 1;
+  }
+  return m;
+}
+
+SceneResult failing_scene(const std::string& id, std::optional<MistakeMatch> m) {
+  SceneResult s;
+  s.scene_id = id;
+  s.mistake = std::move(m);
+  return s;
+}
+
+// Two mistakes that draw the same on one scene: the one the other scenes
+// show is named there, and the student is told of the other.
+TEST(SettleEqualMatches, TheOtherScenesDecideATie) {
+  MistakeMatch tie = match_of("view-reversed", 0.001);
+  tie.drawn_the_same.push_back(match_of("specular-missing", 0.001));
+  MistakeMatch pair_tie = match_of("view-reversed+never-normalised", 0.002);
+  pair_tie.drawn_the_same.push_back(match_of("specular-missing+never-normalised", 0.002));
+  std::vector<SceneResult> scenes{failing_scene("a", tie), failing_scene("b", pair_tie),
+                                  failing_scene("c", match_of("specular-missing", 0.0)),
+                                  failing_scene("d", std::nullopt)};
+  settle_equal_matches(scenes);
+  ASSERT_TRUE(scenes[0].mistake);
+  EXPECT_EQ(scenes[0].mistake->id, "specular-missing");
+  ASSERT_EQ(scenes[0].mistake->drawn_the_same.size(), 1u);
+  EXPECT_EQ(scenes[0].mistake->drawn_the_same[0].id, "view-reversed");
+  EXPECT_NE(scenes[0].mistake->hint.find("looks the same: view-reversed."), std::string::npos)
+      << scenes[0].mistake->hint;
+  EXPECT_NE(scenes[0].mistake->hint_de.find("gleich aus: view-reversed."), std::string::npos);
+  // The pair whose single part scene c shows.
+  EXPECT_EQ(scenes[1].mistake->id, "specular-missing+never-normalised");
+  // A match without a tie and a scene without a match stay as they were.
+  EXPECT_EQ(scenes[2].mistake->hint, "hint specular-missing");
+  EXPECT_FALSE(scenes[3].mistake);
+}
+
+TEST(SettleEqualMatches, WithNothingToDecideTheFirstStays) {
+  MistakeMatch tie = match_of("blinn", 0.001);
+  tie.drawn_the_same.push_back(match_of("view-reversed", 0.001));
+  std::vector<SceneResult> scenes{failing_scene("only", tie)};
+  settle_equal_matches(scenes);
+  EXPECT_EQ(scenes[0].mistake->id, "blinn");
+  EXPECT_EQ(scenes[0].mistake->drawn_the_same.size(), 1u);
 }
 
 TEST(ContractUniforms, NormalMatrixIsTheInverseTransposeOfTheModelMatrix) {
