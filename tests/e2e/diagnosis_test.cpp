@@ -145,8 +145,15 @@ TEST(DiagnosisCatalogue, ListsAtLeastTwoCasesPerTaskOfKnownMistakes) {
     EXPECT_FALSE(c.note.empty()) << where << ": no note";
     const TaskSpec* task = grader.sheet().find_task(c.task);
     ASSERT_NE(task, nullptr) << where << ": no task '" << c.task << "'";
-    EXPECT_TRUE(known.count(c.task + "/" + c.expect))
-        << where << ": '" << c.expect << "' is not a known mistake of " << c.task;
+    // A combination joins known mistakes by '+'.
+    std::size_t at = 0;
+    while (at <= c.expect.size()) {
+      const std::size_t plus = std::min(c.expect.find('+', at), c.expect.size());
+      const std::string part = c.expect.substr(at, plus - at);
+      EXPECT_TRUE(known.count(c.task + "/" + part))
+          << where << ": '" << part << "' is not a known mistake of " << c.task;
+      at = plus + 1;
+    }
     EXPECT_TRUE(fs::is_regular_file(c.dir / task->vertex_file))
         << (c.dir / task->vertex_file).string();
     EXPECT_TRUE(fs::is_regular_file(c.dir / task->fragment_file))
