@@ -149,17 +149,34 @@ TEST(PortedCorpus, ReportsHowManyFailingPortsAreNamed) {
   const Loaded& l = loaded();
   ASSERT_TRUE(l.error.empty()) << l.error;
   int failing = 0, named = 0, promised = 0;
+  // Scene by scene: of the failing scenes given a diagnosis, how many name
+  // only mistakes the port has (the rest mislead in part).
+  int diagnosed_scenes = 0, rightly_diagnosed_scenes = 0;
   for (const Port& p : l.ports) {
     if (p.expect != "fail") continue;
     ++failing;
     promised += p.named ? 1 : 0;
     const TaskResult& result = graded(p);
-    if (std::any_of(result.scenes.begin(), result.scenes.end(),
-                    [&](const SceneResult& s) { return names_a_real_mistake(s, p); }))
-      ++named;
+    const bool is_named = std::any_of(result.scenes.begin(), result.scenes.end(),
+                                      [&](const SceneResult& s) { return names_a_real_mistake(s, p); });
+    named += is_named ? 1 : 0;
+    // What the failing scenes were told, for the reader of the figure.
+    std::set<std::string> told;
+    for (const SceneResult& s : result.scenes) {
+      if (s.passed) continue;
+      told.insert(s.mistake ? s.mistake->id : "(none)");
+      diagnosed_scenes += s.mistake ? 1 : 0;
+      rightly_diagnosed_scenes += names_a_real_mistake(s, p) ? 1 : 0;
+    }
+    std::string list;
+    for (const std::string& id : told) list += (list.empty() ? "" : ", ") + id;
+    std::cout << (is_named ? "  named    " : "  unnamed  ") << p.task << "/" << p.name << ": "
+              << list << "\n";
   }
   std::cout << "ported corpus: " << l.ports.size() << " ports, " << failing << " failing, "
-            << named << " of them named a misconception they have\n";
+            << named << " of them named a misconception they have; " << diagnosed_scenes
+            << " failing scenes given a diagnosis, " << rightly_diagnosed_scenes
+            << " of them naming only misconceptions the port has\n";
   EXPECT_GE(named, promised);
 }
 
