@@ -27,7 +27,8 @@ enum class Verdict { pass, fail, error, timeout, crash, skipped };
 const char* verdict_name(Verdict verdict);
 
 // The known mistake (see MistakeSpec) whose render a failing scene resembles:
-// within the task's tolerance of it, and closer to it than to the reference.
+// within the task's tolerance of it, and closer to it than to the reference;
+// or one recognised by its signature (then the errors are the reference's).
 struct MistakeMatch {
   std::string id;  // a catalogue id, or several joined by '+' ("blinn+specular-not-gated")
   std::string title;
@@ -194,10 +195,11 @@ class Grader {
   // reference applied together), written under the cache folder and
   // rendered once (so only with a cache folder, and only where the
   // mistakes' shaders are present), or their baked images. A mistake with a
-  // signature is also recognised by it (fit_falloff), alone or on top of a
-  // single mistake or a pair: the reference's render, or the mistakes',
-  // darkened by a falloff with the distance to the light. Matches that draw
-  // the same here are kept in `drawn_the_same`.
+  // signature is also recognised by it, alone or on top of a single mistake
+  // or a pair: the reference's render, or the mistakes', darkened by a
+  // falloff with the distance to the light (fit_falloff) or with the light's
+  // part scaled by one factor (fit_light_gain). Matches that draw the same
+  // here are kept in `drawn_the_same`.
   std::optional<MistakeMatch> diagnose(const TaskSpec& task, const SceneSpec& scene,
                                        const Image& student, const Comparison& against_reference);
 
