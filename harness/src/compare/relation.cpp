@@ -17,16 +17,43 @@ bool same_colour(const float* a, const float* b) {
   return true;
 }
 
+double luminance_of(const float* p) {
+  return 0.2126 * display(p[0]) + 0.7152 * display(p[1]) + 0.0722 * display(p[2]);
+}
+
 // A pixel whose value the models can explain: lit in both images, neither
 // the background nor clipped (a clipped channel says only "at least 1").
 bool fitted(const float* r, const float* t, const float* background) {
   if (same_colour(r, background) || same_colour(t, background)) return false;
   for (int c = 0; c < 3; ++c)
     if (display(r[c]) >= 0.995 || display(t[c]) >= 0.995) return false;
-  auto luminance = [](const float* p) {
-    return 0.2126 * display(p[0]) + 0.7152 * display(p[1]) + 0.0722 * display(p[2]);
-  };
-  return std::max(luminance(r), luminance(t)) >= 0.02;
+  return std::max(luminance_of(r), luminance_of(t)) >= 0.02;
+}
+
+// Calls visit(r, t) with the two images' pixels wherever `fitted` holds;
+// the background is the colour of the reference's corner.
+template <typename Visit>
+void for_each_fitted(const Image& reference, const Image& test, Visit&& visit) {
+  const float* background = reference.pixel(0, 0);
+  for (int y = 0; y < reference.height; ++y) {
+    for (int x = 0; x < reference.width; ++x) {
+      const float* r = reference.pixel(x, y);
+      const float* t = test.pixel(x, y);
+      if (fitted(r, t, background)) visit(r, t);
+    }
+  }
+}
+
+// Which of `errors` (absolute values) lie within the smallest nine tenths:
+// a fit's second pass leaves out the worst-fitting tenth, which a second
+// mistake (a highlight of another size, say) may have spoilt.
+std::vector<bool> best_nine_tenths(const std::vector<double>& errors) {
+  std::vector<double> sorted = errors;
+  const auto tenth = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() * 9 / 10);
+  std::nth_element(sorted.begin(), tenth, sorted.end());
+  std::vector<bool> keep(errors.size());
+  for (std::size_t i = 0; i < errors.size(); ++i) keep[i] = errors[i] <= *tenth;
+  return keep;
 }
 
 // Enough pixels for a fit to say something about the image.
@@ -39,27 +66,21 @@ ImageRelation relate_images(const Image& reference, const Image& test) {
   if (reference.empty() || reference.width != test.width || reference.height != test.height) {
     return rel;
   }
-  const float* background = reference.pixel(0, 0);
   // Least squares through the origin: k = sum(t r) / sum(r r), per channel
   // and over all; p = sum(ln t ln r) / sum(ln r ln r) for test = ref^p.
   double tr[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, lnlr = 0, lnrr = 0;
-  for (int y = 0; y < reference.height; ++y) {
-    for (int x = 0; x < reference.width; ++x) {
-      const float* r = reference.pixel(x, y);
-      const float* t = test.pixel(x, y);
-      if (!fitted(r, t, background)) continue;
-      ++rel.pixels;
-      for (int c = 0; c < 3; ++c) {
-        const double a = display(r[c]), b = display(t[c]);
-        tr[c] += a * b;
-        rr[c] += a * a;
-        if (a > 0.004 && b > 0.004) {
-          lnlr += std::log(a) * std::log(b);
-          lnrr += std::log(a) * std::log(a);
-        }
+  for_each_fitted(reference, test, [&](const float* r, const float* t) {
+    ++rel.pixels;
+    for (int c = 0; c < 3; ++c) {
+      const double a = display(r[c]), b = display(t[c]);
+      tr[c] += a * b;
+      rr[c] += a * a;
+      if (a > 0.004 && b > 0.004) {
+        lnlr += std::log(a) * std::log(b);
+        lnrr += std::log(a) * std::log(a);
       }
     }
-  }
+  });
   if (rel.pixels < kMinFittedPixels) return rel;
   const double all_rr = rr[0] + rr[1] + rr[2];
   if (all_rr > 0) rel.gain = (tr[0] + tr[1] + tr[2]) / all_rr;
@@ -67,22 +88,17 @@ ImageRelation relate_images(const Image& reference, const Image& test) {
   if (lnrr > 0) rel.exponent = lnlr / lnrr;
 
   double as_is = 0, gain = 0, channel = 0, power = 0, values = 0;
-  for (int y = 0; y < reference.height; ++y) {
-    for (int x = 0; x < reference.width; ++x) {
-      const float* r = reference.pixel(x, y);
-      const float* t = test.pixel(x, y);
-      if (!fitted(r, t, background)) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double a = display(r[c]), b = display(t[c]);
-        values += b * b;
-        as_is += (b - a) * (b - a);
-        gain += (b - rel.gain * a) * (b - rel.gain * a);
-        channel += (b - rel.channel_gain[c] * a) * (b - rel.channel_gain[c] * a);
-        const double p = std::pow(a, rel.exponent);
-        power += (b - p) * (b - p);
-      }
+  for_each_fitted(reference, test, [&](const float* r, const float* t) {
+    for (int c = 0; c < 3; ++c) {
+      const double a = display(r[c]), b = display(t[c]);
+      values += b * b;
+      as_is += (b - a) * (b - a);
+      gain += (b - rel.gain * a) * (b - rel.gain * a);
+      channel += (b - rel.channel_gain[c] * a) * (b - rel.channel_gain[c] * a);
+      const double p = std::pow(a, rel.exponent);
+      power += (b - p) * (b - p);
     }
-  }
+  });
   const double n = 3.0 * static_cast<double>(rel.pixels);
   rel.rms_test = std::sqrt(values / n);
   rel.rms_as_is = std::sqrt(as_is / n);
@@ -124,10 +140,6 @@ GlobalChange global_change(const ImageRelation& rel) {
 
 
 namespace {
-
-double luminance_of(const float* p) {
-  return 0.2126 * display(p[0]) + 0.7152 * display(p[1]) + 0.0722 * display(p[2]);
-}
 
 // Least squares of y = a + b d + c d^2 over the samples whose `keep` is set.
 bool fit_quadratic(const std::vector<double>& d, const std::vector<double>& y,
@@ -173,11 +185,12 @@ FalloffFit fit_falloff(const Image& reference, const Image& test,
     const float* t = &test.pixels[3 * i];
     bool clipped = false;
     for (int c = 0; c < 3; ++c) clipped = clipped || display(r[c]) >= 0.995 || display(t[c]) >= 0.995;
+    const double lit = luminance_of(r);
     // Well lit: the ambient term, which no falloff dims, is small beside the light.
-    if (clipped || luminance_of(r) < 0.08) continue;
+    if (clipped || lit < 0.08) continue;
     d.push_back(distance[i]);
-    ratio.push_back(luminance_of(t) / luminance_of(r));
-    ref_lum.push_back(luminance_of(r));
+    ratio.push_back(luminance_of(t) / lit);
+    ref_lum.push_back(lit);
   }
   fit.pixels = static_cast<std::int64_t>(d.size());
   if (d.size() < kMinFittedPixels) return fit;
@@ -204,14 +217,9 @@ FalloffFit fit_falloff(const Image& reference, const Image& test,
     if (!fit_quadratic(d, inverse, keep, fit.a, fit.b, fit.c)) return fit;
     residuals(res);
     if (pass == 1) break;
-    // A second mistake (a highlight of another size, say) spoils some
-    // pixels: the worst-fitting tenth is left out of the second fit.
-    std::vector<double> sorted;
-    for (double r : res) sorted.push_back(std::abs(r));
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() * 9 / 10),
-                     sorted.end());
-    const double cut = sorted[sorted.size() * 9 / 10];
-    for (std::size_t i = 0; i < res.size(); ++i) keep[i] = std::abs(res[i]) <= cut;
+    std::vector<double> errors(res.size());
+    for (std::size_t i = 0; i < res.size(); ++i) errors[i] = std::abs(res[i]);
+    keep = best_nine_tenths(errors);
   }
   double sum = 0, lowest = 1e30, highest = 0;
   std::size_t kept = 0;
@@ -257,10 +265,7 @@ FalloffFit fit_falloff(const Image& reference, const Image& test,
       for (std::size_t i = 0; i < ratio.size(); ++i)
         err[i] = std::abs(ratio[i] - (k + m * inverse_lum[i]));
       if (pass == 0) {
-        std::vector<double> sorted = err;
-        const auto tenth = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() * 9 / 10);
-        std::nth_element(sorted.begin(), tenth, sorted.end());
-        for (std::size_t i = 0; i < err.size(); ++i) kept_offset[i] = err[i] <= *tenth;
+        kept_offset = best_nine_tenths(err);
         continue;
       }
       double sq = 0;
@@ -282,21 +287,15 @@ GainFit fit_light_gain(const Image& reference, const Image& test) {
   }
   // One pass for the moments per channel; every fit and residual below
   // follows from them.
-  const float* background = reference.pixel(0, 0);
   double sr[3] = {0, 0, 0}, st[3] = {0, 0, 0}, srr[3] = {0, 0, 0}, stt[3] = {0, 0, 0},
          srt[3] = {0, 0, 0};
-  for (int y = 0; y < reference.height; ++y) {
-    for (int x = 0; x < reference.width; ++x) {
-      const float* r = reference.pixel(x, y);
-      const float* t = test.pixel(x, y);
-      if (!fitted(r, t, background)) continue;
-      ++fit.pixels;
-      for (int c = 0; c < 3; ++c) {
-        const double a = display(r[c]), b = display(t[c]);
-        sr[c] += a, st[c] += b, srr[c] += a * a, stt[c] += b * b, srt[c] += a * b;
-      }
+  for_each_fitted(reference, test, [&](const float* r, const float* t) {
+    ++fit.pixels;
+    for (int c = 0; c < 3; ++c) {
+      const double a = display(r[c]), b = display(t[c]);
+      sr[c] += a, st[c] += b, srr[c] += a * a, stt[c] += b * b, srt[c] += a * b;
     }
-  }
+  });
   if (fit.pixels < kMinFittedPixels) return fit;
   const double n = static_cast<double>(fit.pixels);
   // One gain, an intercept per channel: g from the centred moments.
