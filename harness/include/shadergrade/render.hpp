@@ -21,7 +21,9 @@
 
 namespace sg {
 
-using UniformValue = std::variant<float, int, glm::vec3, glm::mat3, glm::mat4>;
+// GLSL's float, int (also bool and the samplers' units), vec3, mat3, mat4,
+// vec2 and vec4, in this order (the alternatives' indices are kept stable).
+using UniformValue = std::variant<float, int, glm::vec3, glm::mat3, glm::mat4, glm::vec2, glm::vec4>;
 
 struct Uniform {
   std::string name;
@@ -47,8 +49,19 @@ struct TextureBinding {
   const std::vector<Image>* levels = nullptr;
 };
 
+// Which of a Vertex's fields feeds an attribute location.
+enum class VertexSemantic { position, normal, uv };
+
+struct VertexStream {
+  int location = 0;
+  VertexSemantic semantic = VertexSemantic::position;
+};
+
 struct DrawCall {
   const Mesh* mesh = nullptr;
+  // The vertex layout: each stream at its location. Empty: position at 0,
+  // normal at 1, uv at 2.
+  std::vector<VertexStream> streams;
   std::vector<Uniform> uniforms;  // set where the program declares them, ignored otherwise
   std::vector<TextureBinding> textures;
   int width = 512;

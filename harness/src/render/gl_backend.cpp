@@ -80,6 +80,10 @@ const char* value_type_name(std::size_t kind) {
       return "mat3";
     case 4:
       return "mat4";
+    case 5:
+      return "vec2";
+    case 6:
+      return "vec4";
     default:
       return "?";
   }
@@ -162,6 +166,10 @@ bool accepts(GLenum type, std::size_t kind) {
       return type == GL_FLOAT_MAT3;
     case 4:
       return type == GL_FLOAT_MAT4;
+    case 5:
+      return type == GL_FLOAT_VEC2 || type == GL_BOOL_VEC2;
+    case 6:
+      return type == GL_FLOAT_VEC4 || type == GL_BOOL_VEC4;
     default:
       return false;
   }
@@ -325,6 +333,7 @@ Result<std::unique_ptr<GlBackend>> GlBackend::create(const BackendOptions& optio
   gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, backend->max_viewport_);
   gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &backend->max_texture_size_);
   gl.GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &backend->max_texture_units_);
+  gl.GetIntegerv(GL_MAX_VERTEX_ATTRIBS, &backend->max_vertex_attribs_);
 
   gl.GenFramebuffers(1, &backend->framebuffer_);
   gl.GenRenderbuffers(1, &backend->color_buffer_);
@@ -563,14 +572,35 @@ Diagnostics GlBackend::ensure_target(int width, int height) {
   return diagnostics;
 }
 
-GlBackend::MeshEntry* GlBackend::upload_mesh(const Mesh& mesh, Diagnostics& diagnostics) {
+GlBackend::MeshEntry* GlBackend::upload_mesh(const Mesh& mesh,
+                                             const std::vector<VertexStream>& requested,
+                                             Diagnostics& diagnostics) {
+  static const std::vector<VertexStream> kClassicLayout = {
+      {0, VertexSemantic::position}, {1, VertexSemantic::normal}, {2, VertexSemantic::uv}};
+  const std::vector<VertexStream>& streams = requested.empty() ? kClassicLayout : requested;
+  for (const VertexStream& stream : streams) {
+    if (stream.location < 0 || stream.location >= max_vertex_attribs_) {
+      diagnostics.error({}, 0,
+                        "vertex attribute location " + std::to_string(stream.location) +
+                            " is outside 0 to " + std::to_string(max_vertex_attribs_ - 1));
+      return nullptr;
+    }
+  }
   // Keyed by content, not by address: a scene's Mesh may be freed and another
   // allocated in its place. Hashing a 64x32 sphere takes microseconds, far
   // less than uploading it again.
   const std::size_t vertex_bytes = mesh.vertices.size() * sizeof(Vertex);
   const std::size_t index_bytes = mesh.indices.size() * sizeof(std::uint32_t);
-  const std::uint64_t hash = content_hash(mesh.indices.data(), index_bytes,
-                                          content_hash(mesh.vertices.data(), vertex_bytes));
+  // The layout is recorded in the VAO, so it is part of the key.
+  std::vector<int> layout;
+  for (const VertexStream& stream : streams) {
+    layout.push_back(stream.location);
+    layout.push_back(static_cast<int>(stream.semantic));
+  }
+  const std::uint64_t hash = content_hash(
+      layout.data(), layout.size() * sizeof(int),
+      content_hash(mesh.indices.data(), index_bytes,
+                   content_hash(mesh.vertices.data(), vertex_bytes)));
   for (MeshEntry& entry : meshes_) {
     if (entry.hash == hash && entry.vertex_count == mesh.vertices.size() &&
         entry.index_count == mesh.indices.size()) {
@@ -615,17 +645,18 @@ GlBackend::MeshEntry* GlBackend::upload_mesh(const Mesh& mesh, Diagnostics& diag
   gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_bytes), mesh.indices.data(),
                  GL_STATIC_DRAW);
   constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
-  const struct {
-    GLuint location;
-    GLint components;
-    std::size_t offset;
-  } attributes[] = {{0, 3, offsetof(Vertex, position)},
-                    {1, 3, offsetof(Vertex, normal)},
-                    {2, 2, offsetof(Vertex, uv)}};
-  for (const auto& a : attributes) {
-    gl_.EnableVertexAttribArray(a.location);
-    gl_.VertexAttribPointer(a.location, a.components, GL_FLOAT, GL_FALSE, stride,
-                            reinterpret_cast<const void*>(a.offset));
+  for (const VertexStream& stream : streams) {
+    const auto location = static_cast<GLuint>(stream.location);
+    GLint components = 3;
+    std::size_t offset = offsetof(Vertex, position);
+    if (stream.semantic == VertexSemantic::normal) offset = offsetof(Vertex, normal);
+    if (stream.semantic == VertexSemantic::uv) {
+      components = 2;
+      offset = offsetof(Vertex, uv);
+    }
+    gl_.EnableVertexAttribArray(location);
+    gl_.VertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<const void*>(offset));
   }
   gl_.BindVertexArray(0);
   gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
@@ -797,6 +828,12 @@ void GlBackend::set_uniform(GLint location, std::size_t kind, const float* f, GL
     case 4:
       gl_.UniformMatrix4fv(location, 1, GL_FALSE, f);
       break;
+    case 5:
+      gl_.Uniform2fv(location, 1, f);
+      break;
+    case 6:
+      gl_.Uniform4fv(location, 1, f);
+      break;
     default:
       break;
   }
@@ -822,6 +859,8 @@ void GlBackend::set_uniform(Program& program, GLint location, const UniformValue
                  [&](const glm::vec3& v) { set_uniform(location, 2, glm::value_ptr(v), 0); },
                  [&](const glm::mat3& v) { set_uniform(location, 3, glm::value_ptr(v), 0); },
                  [&](const glm::mat4& v) { set_uniform(location, 4, glm::value_ptr(v), 0); },
+                 [&](const glm::vec2& v) { set_uniform(location, 5, glm::value_ptr(v), 0); },
+                 [&](const glm::vec4& v) { set_uniform(location, 6, glm::value_ptr(v), 0); },
              },
              value);
 }
@@ -892,7 +931,7 @@ Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
   }
   if (diagnostics.has_errors()) return diagnostics;
 
-  MeshEntry* mesh = upload_mesh(*call.mesh, diagnostics);
+  MeshEntry* mesh = upload_mesh(*call.mesh, call.streams, diagnostics);
   if (mesh == nullptr) return diagnostics;
   // Only the GL names are kept: the next upload may move the entries.
   std::vector<GLuint> texture_names;

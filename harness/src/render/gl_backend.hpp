@@ -96,7 +96,8 @@ class GlBackend final : public Backend {
   bool make_current();
   Diagnostics drain_errors(const std::string& what);
   Diagnostics ensure_target(int width, int height);
-  MeshEntry* upload_mesh(const Mesh& mesh, Diagnostics& diagnostics);
+  MeshEntry* upload_mesh(const Mesh& mesh, const std::vector<VertexStream>& streams,
+                         Diagnostics& diagnostics);
   // Level 0 is uploaded once per content and format; the mipmap levels
   // (computed on the CPU, see mipmaps.hpp) when a binding first asks for them,
   // or the binding's own levels with level 0.
@@ -118,6 +119,7 @@ class GlBackend final : public Backend {
   GLint max_viewport_[2] = {0, 0};
   GLint max_texture_size_ = 0;
   GLint max_texture_units_ = 0;
+  GLint max_vertex_attribs_ = 16;
 
   GLuint framebuffer_ = 0, color_buffer_ = 0, depth_buffer_ = 0;
   int target_width_ = 0, target_height_ = 0;

@@ -83,7 +83,9 @@ namespace sg::gl {
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                       \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                             \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                             \
+  X(PFNGLUNIFORM2FVPROC, Uniform2fv)                           \
   X(PFNGLUNIFORM3FVPROC, Uniform3fv)                           \
+  X(PFNGLUNIFORM4FVPROC, Uniform4fv)                           \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)               \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)               \
   X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
