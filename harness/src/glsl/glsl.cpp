@@ -337,8 +337,8 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
   if (facts.vertex.compiled && facts.vertex.used.count("gl_Position") == 0) {
     interface.warning(vertex.path, 0,
                       "the vertex shader never writes gl_Position, so nothing is drawn: assign it "
-                      "in main(), e.g. `gl_Position = uProjection * uView * uModel * "
-                      "vec4(aPosition, 1.0);`");
+                      "in main(), the clip-space position: projection * view * model * "
+                      "vec4(position, 1.0)");
   }
   result.interface_ok = facts.vertex.compiled && facts.fragment.compiled && !interface.has_errors();
   d.append(interface);
