@@ -246,7 +246,12 @@ class Grader {
   struct DerivedTextures;
   struct Program;
   Result<Backend*> backend();
+  // Keyed by what the mesh and images are made from, not by scene id.
   Result<const PreparedScene*> prepare(const SceneSpec& scene);
+  std::string content_hash_of(const SceneSpec& scene, const PreparedScene& prepared) const;
+  // Whether `scene` is one of the sheet's own (same id and content): only
+  // those are memoised, cached on disk and answered by baked images.
+  bool of_the_sheet(const SceneSpec& scene) const;
   // The textures made from a prepared scene's normal map with `settings`,
   // made once per scene and settings.
   const DerivedTextures& derived(const PreparedScene& scene, const TextureSettings& settings);
@@ -302,10 +307,6 @@ double task_points(double max_points, int scenes_passed, int scenes_total);
 // pass when every scene passes, fail when some does not, error when no scene
 // could be compared because rendering or the reference failed.
 Verdict task_verdict(int scenes_passed, int scenes_total, bool any_scene_error);
-
-// The uniforms of the contract for a scene (matrices, camera, light, material,
-// sampler units: uNormalMap on unit 0, uAlbedoMap on unit 1, uGamma).
-std::vector<Uniform> contract_uniforms(const SceneSpec& scene);
 
 // Reads a shader file; a missing or unreadable file is an error naming it,
 // as is a file that is not a regular one (a FIFO would block the read), one

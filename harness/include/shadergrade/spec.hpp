@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,13 +53,21 @@ struct CameraSpec {
   float far_plane = 100.0f;
 };
 
-// A texture is an image file, or for normal maps also a height map that the
-// harness turns into a tangent-space normal map when it loads the scene.
+// An image a scene gives: a file, or (where the sheet's [image.<id>] allows
+// height maps) a height map that the harness turns into a tangent-space
+// normal map when it loads the scene.
 struct TextureSpec {
   std::filesystem::path file;  // resolved against the sheet folder
   bool from_height = false;    // `file` is a height map
   float strength = 2.5f;       // height map: slope scale (see texture.hpp)
   std::string canonical() const;
+};
+
+// A number or a vector of 2 to 4 numbers that a scene sets ("light.position",
+// "material.kd", "gamma"): the values the sheet's uniforms take per scene.
+struct SceneValue {
+  std::vector<double> numbers;
+  int line = 0;
 };
 
 struct SceneSpec {
@@ -69,41 +78,114 @@ struct SceneSpec {
   MeshSpec mesh;
   TransformSpec model;
   CameraSpec camera;
-  glm::vec3 light_position{2.0f, 2.0f, 2.0f};
-  glm::vec3 light_color{1.0f};
-  glm::vec3 ambient{0.05f};
-  glm::vec3 kd{0.8f};
-  glm::vec3 ks{0.5f};
-  float shininess = 32.0f;
-  float gamma = 2.2f;
-  std::optional<TextureSpec> normal_map;
-  std::optional<TextureSpec> albedo_map;
+  // Every other number the scene sets, by path: `light = { position = [..] }`
+  // is "light.position", `ambient = [..]` is "ambient". Which paths a scene
+  // may set, and which it must, is the sheet's contract.
+  std::map<std::string, SceneValue> values;
+  // The images the scene gives, by the sheet's image ids ("normal_map").
+  std::map<std::string, TextureSpec> images;
   int width = 512;
   int height = 512;
   glm::vec3 background{0.0f};
 
+  // The value at `path` as a vec3 (a scalar fills all three), or `fallback`.
+  glm::vec3 vec3_value(const std::string& path, glm::vec3 fallback) const;
+  void set_value(const std::string& path, const glm::vec3& value);
+
   std::string canonical() const;
 };
 
-// How the harness makes the textures it derives from a scene's normal map.
-// The defaults are the contract of each sheet ([textures] in its spec); a
-// known mistake may name others, to show what an asset made wrongly looks
-// like.
-struct TextureSettings {
-  // uNormalMap: 8 (Sheet 1: the normal map as a PNG stores it, mip levels
-  // averaged by the backend) or 16 (unit normals, their averages down the mip
-  // chain, each level rounded to 16 bits: what Toksvig's filtering needs).
-  int normal_map_bits = 8;
-  // Bind LEAN textures made from the normal map: uLeanFirst (unit 2),
-  // uLeanSecond (unit 3) and uLeanScale, see lean.hpp.
-  bool lean = false;
-  int lean_bits = 16;                 // each LEAN level rounded to this (8 or 16)
-  bool lean_srgb = false;             // LEAN textures uploaded as sRGB (8 bits)
-  bool lean_average_normals = false;  // LEAN chain from averaged normals, not moments
+// How the textures a sheet's samplers read are made from a scene's images.
+// The sheet declares one per sampler uniform; a known mistake may change
+// some, to show what an asset made wrongly looks like.
+struct TextureRecipe {
+  std::string sampler;  // the sampler uniform it is bound to
+  int unit = 0;         // its texture unit: the sampler's place among the sheet's samplers
+  int line = 0;
+  std::string image;    // the scene image it is made from (SheetSpec::images)
+  // What is made of the image: "image" (as it is, mip levels averaged by the
+  // backend), "averaged-normals" (unit normals, their averages down the mip
+  // chain, each level rounded to `bits`: what Toksvig's filtering needs),
+  // "lean-first" or "lean-second" (LEAN mapping's moment textures, see
+  // lean.hpp; they also give the value "scale").
+  std::string make = "image";
+  int bits = 8;               // 8 or 16 per channel
+  bool srgb = false;          // sampled as sRGB (8 bits only)
+  bool mipmaps = true;        // trilinear with mip levels, else bilinear
+  bool repeat = true;         // else clamped to the edge
+  bool from_averaged_normals = false;  // lean-*: the chain from averaged normals, not moments
 
+  std::string canonical() const;
+  bool operator==(const TextureRecipe& other) const { return canonical() == other.canonical(); }
+};
+
+// The recipes of one render, in the sheet's sampler order.
+struct TextureSettings {
+  std::vector<TextureRecipe> recipes;
+
+  const TextureRecipe* find(const std::string& sampler) const;
   std::string canonical() const;
   bool operator==(const TextureSettings& other) const { return canonical() == other.canonical(); }
 };
+
+// An image each scene may give under its id; a scene that gives none gets a
+// 1x1 image of `missing` (a flat normal, a white albedo).
+struct ImageSlot {
+  std::string id;
+  int line = 0;
+  bool height_maps = false;  // may be given as { height = ..., strength = ... }
+  glm::vec3 missing{1.0f};
+};
+
+// Where a uniform's value comes from.
+struct UniformSource {
+  enum class Kind {
+    scene,    // a value the scene sets at `path`, else `numbers` (the default)
+    derived,  // computed from the scene: `path` is one of derived_sources()
+    constant, // `numbers`
+    texture,  // a sampler: the unit of its texture (TextureSettings)
+    texture_value,  // a value the recipe of sampler `texture` gives: `path` ("scale")
+  };
+  Kind kind = Kind::scene;
+  std::string path;
+  std::string texture;
+  std::vector<double> numbers;
+  bool has_default = false;  // scene: `numbers` holds the default
+};
+
+// One uniform of the contract: what the shaders may declare and where the
+// harness takes its value from.
+struct ContractUniform {
+  std::string name;
+  std::string type;
+  int line = 0;
+  UniformSource source;
+};
+
+struct ContractAttribute {
+  std::string name;
+  std::string type;
+  int location = 0;
+  int line = 0;
+  std::string semantic;  // the mesh stream it reads: "position", "normal" or "uv"
+};
+
+// The whole contract between a sheet and its shaders: everything the
+// harness binds, by the sheet's names.
+struct Contract {
+  std::vector<ContractAttribute> attributes;
+  std::vector<ContractUniform> uniforms;
+  std::vector<ImageSlot> images;
+
+  const ContractUniform* find_uniform(const std::string& name) const;
+  const ImageSlot* find_image(const std::string& id) const;
+  // The uniform fed by the scene value or derived source `path`, if any.
+  const ContractUniform* uniform_from(const std::string& path) const;
+  std::string canonical() const;
+};
+
+// The derived sources a uniform may name, with their GLSL types.
+const std::vector<std::pair<std::string, std::string>>& derived_sources();
 
 struct TaskSpec {
   std::string id;
@@ -133,7 +215,8 @@ struct SheetSpec {
   // The known-mistakes catalogue (see MistakeSpec); may be absent, and its
   // shaders may be absent where baked images of them stand in.
   std::filesystem::path mistakes_file;
-  ShaderInterface interface;
+  ShaderInterface interface;  // what validation checks, made from `contract`
+  Contract contract;
   // The GLSL version and profile every task's shaders must declare; the
   // grader and `shadergrade validate --sheet` both check them from here.
   ValidationOptions validation;

@@ -40,6 +40,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The scene value the light is dragged by: the light of the harness's scene
+// model (spec.hpp), which a sheet's uniforms may take.
+constexpr const char* kLightPosition = "light.position";
+
 struct ViewOptions {
   CommonOptions common;
   std::string task;
@@ -135,7 +139,7 @@ class Viewer {
         break;
       case GLFW_KEY_HOME:
         scene_.camera = original_.camera;
-        scene_.light_position = original_.light_position;
+        scene_.values = original_.values;
         render();
         break;
       case GLFW_KEY_P:
@@ -175,7 +179,9 @@ class Viewer {
     const float yaw = static_cast<float>(pending_x_) * -0.01f;
     const float pitch = static_cast<float>(pending_y_) * -0.01f;
     pending_x_ = pending_y_ = 0;
-    glm::vec3& point = drag_light_ ? scene_.light_position : scene_.camera.eye;
+    // The light is the scene's "light.position", where it has one.
+    const bool light = drag_light_ && scene_.values.count(kLightPosition) > 0;
+    glm::vec3 point = light ? scene_.vec3_value(kLightPosition, {}) : scene_.camera.eye;
     const glm::vec3 target = scene_.camera.target;
     glm::vec3 offset = glm::rotate(point - target, yaw, scene_.camera.up);
     const glm::vec3 side = glm::normalize(glm::cross(offset, scene_.camera.up));
@@ -185,6 +191,11 @@ class Viewer {
       offset = tilted;
     }
     point = target + offset;
+    if (light) {
+      scene_.set_value(kLightPosition, point);
+    } else {
+      scene_.camera.eye = point;
+    }
     render();
   }
 
@@ -203,16 +214,6 @@ class Viewer {
     render();
   }
 
-  // A scene with the viewer's camera and light gets an id of its own: the
-  // grader keeps what it prepared and rendered per scene id.
-  SceneSpec current_scene() {
-    SceneSpec scene = scene_;
-    if (scene_.camera.eye != original_.camera.eye ||
-        scene_.light_position != original_.light_position) {
-      scene.id = original_.id + "@view" + std::to_string(++views_);
-    }
-    return scene;
-  }
 
   // The shaders of the last version that built, kept so that orbiting and
   // moving the light still work while the student's file is broken.
@@ -231,7 +232,9 @@ class Viewer {
     // And the other way round: glvnd binds an EGL context only while no GLX
     // context is current, so the window's is released before the grader draws.
     glfwMakeContextCurrent(nullptr);
-    const SceneSpec scene = current_scene();
+    // The grader tells a moved view from the sheet's scene by its content:
+    // it keeps the mesh and textures, and draws the view's images afresh.
+    const SceneSpec& scene = scene_;
     auto drawn = grader_.render(task_, scene, student_);
     if (drawn) {
       keep_as_last_good();
@@ -342,7 +345,6 @@ class Viewer {
   double last_x_ = 0, last_y_ = 0;
   double pending_x_ = 0, pending_y_ = 0;
   std::int64_t stamp_ = 0;
-  int views_ = 0;
 };
 
 int run_view(const ViewOptions& opt) {

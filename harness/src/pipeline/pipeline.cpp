@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "edit_merge.hpp"
+#include "shadergrade/contract.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/glsl.hpp"
 #include "shadergrade/lean.hpp"
@@ -267,69 +268,18 @@ Result<ShaderSource> read_shader(const fs::path& path, ShaderStage stage, const 
   return ShaderSource{stage, shown, std::move(*text)};
 }
 
-// Texture units of the contracts (the sheets' READMEs).
-constexpr int kNormalMapUnit = 0;
-constexpr int kAlbedoMapUnit = 1;
-constexpr int kLeanFirstUnit = 2;
-constexpr int kLeanSecondUnit = 3;
-
-std::vector<Uniform> contract_uniforms(const SceneSpec& scene) {
-  const glm::mat4 model = scene.model.matrix();
-  const glm::mat4 view = glm::lookAt(scene.camera.eye, scene.camera.target, scene.camera.up);
-  const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
-  const glm::mat4 projection = glm::perspective(glm::radians(scene.camera.fov_degrees), aspect,
-                                                scene.camera.near_plane, scene.camera.far_plane);
-  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
-  return {
-      {"uModel", model},
-      {"uView", view},
-      {"uProjection", projection},
-      {"uNormalMatrix", normal_matrix},
-      {"uCameraPos", scene.camera.eye},
-      {"uLightPos", scene.light_position},
-      {"uLightColor", scene.light_color},
-      {"uAmbient", scene.ambient},
-      {"uKd", scene.kd},
-      {"uKs", scene.ks},
-      {"uShininess", scene.shininess},
-      {"uNormalMap", kNormalMapUnit},
-      {"uAlbedoMap", kAlbedoMapUnit},
-      {"uGamma", scene.gamma},
-      {"uLeanFirst", kLeanFirstUnit},
-      {"uLeanSecond", kLeanSecondUnit},
-  };
-}
-
-namespace {
-// A texture as the backend takes it: level 0, and the levels below it where
-// the harness makes them (empty: the backend averages level 0 itself).
-struct MipChain {
-  Image base;
-  std::vector<Image> levels;
-
-  static MipChain of(std::vector<Image> chain) {
-    MipChain out;
-    out.base = std::move(chain.front());
-    out.levels.assign(std::make_move_iterator(chain.begin() + 1),
-                      std::make_move_iterator(chain.end()));
-    return out;
-  }
-};
-}  // namespace
-
-// What the texture settings make of a scene's normal map.
+// What the texture settings make of a scene's images.
 struct Grader::DerivedTextures {
-  MipChain normal_map;  // uNormalMap at 16 bits; empty at 8, where the scene's own is bound
-  MipChain lean_first, lean_second;  // empty unless the settings bind LEAN textures
-  float lean_scale = 1.0f;
+  std::map<std::string, MadeTexture> textures;  // by sampler
 };
 
 // Everything a scene needs on the GPU side, loaded once per process.
 struct Grader::PreparedScene {
   Mesh mesh;
-  Image normal_map;
-  Image albedo_map;
-  std::string content_hash;  // of the scene definition and every asset's bytes
+  std::map<std::string, Image> images;  // every image slot of the contract
+  // Of every asset's bytes, the contract and the texture recipes; a scene's
+  // content hash adds its own text (content_hash_of).
+  std::uint64_t asset_hash = 0;
   // By TextureSettings::canonical(); made on first use.
   mutable std::map<std::string, std::unique_ptr<DerivedTextures>> derived;
 };
@@ -414,11 +364,29 @@ std::vector<const SceneSpec*> Grader::scenes_of(const TaskSpec& task) const {
   return out;
 }
 
+// What a scene's mesh and images are made from, by path: the key of what
+// prepare() loads. Two scenes that differ only in camera, light or material
+// (the viewer's every move) share it.
+std::string asset_key(const SceneSpec& scene, const Contract& contract) {
+  std::string key = scene.mesh.canonical() + '\n' + scene.mesh.obj.string() + '\n';
+  for (const ImageSlot& slot : contract.images) {
+    auto given = scene.images.find(slot.id);
+    key += slot.id + '=' +
+           (given == scene.images.end() ? std::string("missing")
+                                        : given->second.canonical() + ' ' +
+                                              given->second.file.string()) +
+           '\n';
+  }
+  return key;
+}
+
 Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
-  if (auto it = scenes_.find(scene.id); it != scenes_.end()) return it->second.get();
+  const std::string key = asset_key(scene, sheet_.contract);
+  if (auto it = scenes_.find(key); it != scenes_.end()) return it->second.get();
 
   auto prepared = std::make_unique<PreparedScene>();
-  std::string hash_input = scene.canonical();
+  // The bytes of every asset file, hashed below with the scene's text.
+  std::string hash_input;
 
   switch (scene.mesh.kind) {
     case MeshSpec::Kind::sphere:
@@ -471,23 +439,29 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
     }
     return {};
   };
-  if (scene.normal_map) {
-    if (auto d = load_texture(*scene.normal_map, prepared->normal_map); d.has_errors()) return d;
-  } else {
-    prepared->normal_map = solid_texture(128.0f / 255.0f, 128.0f / 255.0f, 1.0f);
+  for (const ImageSlot& slot : sheet_.contract.images) {
+    Image& image = prepared->images[slot.id];
+    if (auto given = scene.images.find(slot.id); given != scene.images.end()) {
+      if (auto d = load_texture(given->second, image); d.has_errors()) return d;
+    } else {
+      image = solid_texture(slot.missing.r, slot.missing.g, slot.missing.b);
+    }
   }
-  if (scene.albedo_map) {
-    if (auto d = load_texture(*scene.albedo_map, prepared->albedo_map); d.has_errors()) return d;
-  } else {
-    prepared->albedo_map = solid_texture(1.0f, 1.0f, 1.0f);
-  }
-  // The texture settings shape the textures. Sheets that keep the defaults
-  // (which came first) keep the hashes they had before the settings existed.
-  if (!(sheet_.textures == TextureSettings{})) hash_input += '\n' + sheet_.textures.canonical();
-  prepared->content_hash = hex64(content_hash(hash_input));
+  // The contract and the textures it makes decide what a render shows.
+  hash_input += '\n' + sheet_.contract.canonical() + sheet_.textures.canonical();
+  prepared->asset_hash = content_hash(hash_input);
   const PreparedScene* result = prepared.get();
-  scenes_[scene.id] = std::move(prepared);
+  scenes_[key] = std::move(prepared);
   return result;
+}
+
+std::string Grader::content_hash_of(const SceneSpec& scene, const PreparedScene& prepared) const {
+  return hex64(content_hash(scene.canonical(), prepared.asset_hash));
+}
+
+bool Grader::of_the_sheet(const SceneSpec& scene) const {
+  const SceneSpec* own = sheet_.find_scene(scene.id);
+  return own != nullptr && (own == &scene || own->canonical() == scene.canonical());
 }
 
 Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
@@ -520,18 +494,7 @@ const Grader::DerivedTextures& Grader::derived(const PreparedScene& scene,
   auto& slot = scene.derived[settings.canonical()];
   if (slot) return *slot;
   slot = std::make_unique<DerivedTextures>();
-  if (settings.normal_map_bits == 16) {
-    slot->normal_map = MipChain::of(averaged_normal_chain(scene.normal_map, 16));
-  }
-  if (settings.lean) {
-    LeanOptions options;
-    options.bits = settings.lean_bits;
-    options.average_normals = settings.lean_average_normals;
-    LeanTextures lean = make_lean_textures(scene.normal_map, options);
-    slot->lean_first = MipChain::of(std::move(lean.first));
-    slot->lean_second = MipChain::of(std::move(lean.second));
-    slot->lean_scale = lean.scale;
-  }
+  slot->textures = make_textures(settings, scene.images);
   return *slot;
 }
 
@@ -542,27 +505,13 @@ Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene,
   auto b = backend();
   if (!b) return b.diagnostics();
   const DerivedTextures& made = derived(**prepared, textures);
+  auto uniforms = contract_uniforms(sheet_.contract, textures, scene, made.textures);
+  if (!uniforms) return uniforms.diagnostics();
   DrawCall call;
   call.mesh = &(*prepared)->mesh;
-  call.uniforms = contract_uniforms(scene);
-  TextureBinding normal_map{kNormalMapUnit, &(*prepared)->normal_map, true, true};
-  if (textures.normal_map_bits == 16) {
-    normal_map.image = &made.normal_map.base;
-    normal_map.bits = 16;
-    normal_map.levels = &made.normal_map.levels;
-  }
-  call.textures = {normal_map, {kAlbedoMapUnit, &(*prepared)->albedo_map, true, true}};
-  if (textures.lean) {
-    call.uniforms.push_back({"uLeanScale", made.lean_scale});
-    int unit = kLeanFirstUnit;
-    for (const MipChain* chain : {&made.lean_first, &made.lean_second}) {
-      TextureBinding binding{unit++, &chain->base, true, true};
-      binding.bits = textures.lean_bits;
-      binding.srgb = textures.lean_srgb;
-      binding.levels = &chain->levels;
-      call.textures.push_back(binding);
-    }
-  }
+  call.streams = vertex_streams(sheet_.contract);
+  call.uniforms = std::move(uniforms.value());
+  call.textures = texture_bindings(textures, made.textures);
   call.width = scene.width;
   call.height = scene.height;
   call.clear_color = scene.background;
@@ -598,7 +547,7 @@ std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
   auto info = backend_info();
   const std::string renderer = info ? info->name + '\n' + info->description() : std::string();
   std::string key = std::string(kRenderRevision) + '\n' + renderer + '\n' + vertex + '\n' +
-                    fragment + '\n' + (prepared ? (*prepared)->content_hash : std::string());
+                    fragment + '\n' + (prepared ? content_hash_of(scene, **prepared) : std::string());
   // A known mistake in the textures draws the same shaders differently.
   if (!(textures == sheet_.textures)) key += '\n' + textures.canonical();
   return task.id + "-" + scene.id + "-" + hex64(content_hash(key));
@@ -607,7 +556,7 @@ std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
 Result<std::string> Grader::scene_hash(const SceneSpec& scene) {
   auto prepared = prepare(scene);
   if (!prepared) return prepared.diagnostics();
-  return (*prepared)->content_hash;
+  return content_hash_of(scene, **prepared);
 }
 
 Result<ReferenceImage> Grader::baked_image(const TaskSpec& task, const SceneSpec& scene,
@@ -667,9 +616,16 @@ Result<ReferenceImage> Grader::baked_image(const TaskSpec& task, const SceneSpec
 
 Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneSpec& scene,
                                               const Solution& solution) {
-  if (auto it = images_.find(solution.memo); it != images_.end()) return it->second;
+  // A scene the sheet does not hold (the viewer's moved camera) is drawn
+  // afresh every time: neither kept in memory nor on disk, so orbiting
+  // costs no memory, and never answered by a baked image of another view.
+  const bool sheet_scene = of_the_sheet(scene);
+  const bool memoize = solution.memoize && sheet_scene;
+  if (memoize) {
+    if (auto it = images_.find(solution.memo); it != images_.end()) return it->second;
+  }
   auto remember = [&](ReferenceImage image) {
-    if (solution.memoize) images_[solution.memo] = image;
+    if (memoize) images_[solution.memo] = image;
     return image;
   };
 
@@ -677,14 +633,20 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
   const bool have_shaders = !solution.shader_dir.empty() &&
                             fs::is_regular_file(solution.shader_dir / task.vertex_file, ec) &&
                             fs::is_regular_file(solution.shader_dir / task.fragment_file, ec);
-  if (!have_shaders || options_.prefer_baked) {
+  if (!have_shaders && !sheet_scene) {
+    return single_error(display_path(solution.shader_dir), 0,
+                        "no image of " + solution.name + " for this view of scene '" + scene.id +
+                            "': baked images show the sheet's own views, and its shaders are "
+                            "not here");
+  }
+  if (!have_shaders || (options_.prefer_baked && sheet_scene)) {
     auto baked = baked_image(task, scene, solution);
     if (baked) return remember(*baked);
     if (!have_shaders) return baked;
   }
 
   fs::path cached;
-  if (!options_.cache_dir.empty()) {
+  if (!options_.cache_dir.empty() && sheet_scene) {
     cached = options_.cache_dir /
              (render_key(task, scene, solution.shader_dir, solution.textures) + ".img");
     if (auto image = read_cached_image(cached)) {
@@ -837,40 +799,57 @@ namespace {
 // The probes: the distance to the light, over 64 so that it stays within
 // the [0, 1] a render keeps; blue marks the pixels the mesh covers. One
 // measures it at each pixel, the other at the vertices and interpolates it,
-// as lighting per vertex does.
+// as lighting per vertex does. They are written in the sheet's own names,
+// so they pass its validation; a contract without a position stream, the
+// model, view and projection matrices or the light's position has none.
 constexpr float kProbeDistanceScale = 64.0f;
-constexpr const char* kProbeVertex =
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 aPosition;\n"
-    "uniform mat4 uModel;\n"
-    "uniform mat4 uView;\n"
-    "uniform mat4 uProjection;\n"
-    "uniform vec3 uLightPos;\n"
-    "out vec3 vWorld;\n"
-    "out float vDistance;\n"
-    "void main() {\n"
-    "    vec4 world = uModel * vec4(aPosition, 1.0);\n"
-    "    vWorld = world.xyz;\n"
-    "    vDistance = length(uLightPos - world.xyz);\n"
-    "    gl_Position = uProjection * uView * world;\n"
-    "}\n";
-constexpr const char* kProbeFragment =
-    "#version 330 core\n"
-    "in vec3 vWorld;\n"
-    "in float vDistance;\n"
-    "uniform vec3 uLightPos;\n"
-    "layout(location = 0) out vec4 fragColor;\n"
-    "void main() {\n"
-    "    fragColor = vec4(length(uLightPos - vWorld) / 64.0, 0.0, 1.0, 1.0);\n"
-    "}\n";
-constexpr const char* kProbeFragmentPerVertex =
-    "#version 330 core\n"
-    "in vec3 vWorld;\n"
-    "in float vDistance;\n"
-    "layout(location = 0) out vec4 fragColor;\n"
-    "void main() {\n"
-    "    fragColor = vec4(vDistance / 64.0, 0.0, 1.0, 1.0);\n"
-    "}\n";
+
+struct ProbeSources {
+  std::string vertex, fragment;
+};
+
+std::optional<ProbeSources> light_distance_probe(const SheetSpec& sheet, bool per_vertex) {
+  const Contract& contract = sheet.contract;
+  const ContractAttribute* position = nullptr;
+  for (const auto& a : contract.attributes)
+    if (a.semantic == "position" && a.type == "vec3") position = &a;
+  const ContractUniform* model = contract.uniform_from("model");
+  const ContractUniform* view = contract.uniform_from("view");
+  const ContractUniform* projection = contract.uniform_from("projection");
+  const ContractUniform* light = contract.uniform_from("light.position");
+  if (!position || !model || !view || !projection || !light || light->type != "vec3" ||
+      sheet.interface.outputs.size() != 1 || sheet.interface.outputs[0].type != "vec4") {
+    return std::nullopt;
+  }
+  const std::string output = sheet.interface.outputs[0].name;
+  ProbeSources probe;
+  probe.vertex = "#version 330 core\n"
+                 "layout(location = " + std::to_string(position->location) + ") in vec3 " +
+                 position->name + ";\n"
+                 "uniform mat4 " + model->name + ";\n"
+                 "uniform mat4 " + view->name + ";\n"
+                 "uniform mat4 " + projection->name + ";\n"
+                 "uniform vec3 " + light->name + ";\n"
+                 "out vec3 vWorld;\n"
+                 "out float vDistance;\n"
+                 "void main() {\n"
+                 "    vec4 world = " + model->name + " * vec4(" + position->name + ", 1.0);\n"
+                 "    vWorld = world.xyz;\n"
+                 "    vDistance = length(" + light->name + " - world.xyz);\n"
+                 "    gl_Position = " + projection->name + " * " + view->name + " * world;\n"
+                 "}\n";
+  const std::string distance =
+      per_vertex ? std::string("vDistance") : "length(" + light->name + " - vWorld)";
+  probe.fragment = "#version 330 core\n"
+                   "in vec3 vWorld;\n"
+                   "in float vDistance;\n" +
+                   (per_vertex ? std::string() : "uniform vec3 " + light->name + ";\n") +
+                   "layout(location = 0) out vec4 " + output + ";\n"
+                   "void main() {\n"
+                   "    " + output + " = vec4(" + distance + " / 64.0, 0.0, 1.0, 1.0);\n"
+                   "}\n";
+  return probe;
+}
 
 }  // namespace
 
@@ -879,13 +858,16 @@ Result<std::vector<float>> Grader::light_distance(const TaskSpec& task, const Sc
   if (options_.cache_dir.empty()) {
     return single_error("", 0, "the light-distance probe needs a cache folder");
   }
+  const auto sources = light_distance_probe(sheet_, per_vertex);
+  if (!sources) return single_error("", 0, "the contract has no light position to probe");
   const std::string name = per_vertex ? "light-distance-per-vertex" : "light-distance";
-  const fs::path dir = options_.cache_dir / "probes" / task.id / name;
+  // Named by content: a sheet whose names change gets probes of its own.
+  const fs::path dir = options_.cache_dir / "probes" / task.id /
+                       (name + "-" + hex64(content_hash(sources->vertex + sources->fragment)));
   std::error_code ec;
   if (!fs::is_regular_file(dir / task.fragment_file, ec)) {
-    Diagnostics written = write_file_atomically(dir / task.vertex_file, {kProbeVertex});
-    written.append(write_file_atomically(
-        dir / task.fragment_file, {per_vertex ? kProbeFragmentPerVertex : kProbeFragment}));
+    Diagnostics written = write_file_atomically(dir / task.vertex_file, {sources->vertex});
+    written.append(write_file_atomically(dir / task.fragment_file, {sources->fragment}));
     if (written.has_errors()) return written;
   }
   const std::string entry = "probes/" + task.id + "/" + name + "/" + scene.id;

@@ -51,12 +51,6 @@ TEST(CheckResult, TotalsAndAllPassed) {
   EXPECT_TRUE(r.all_passed());
 }
 
-const Uniform& find(const std::vector<Uniform>& list, const std::string& name) {
-  for (const auto& u : list)
-    if (u.name == name) return u;
-  throw std::runtime_error("no uniform " + name);
-}
-
 MistakeMatch match_of(const std::string& id, double mean) {
   MistakeMatch m;
   m.id = id, m.title = id, m.hint = "hint " + id, m.hint_de = "Hinweis " + id;
@@ -109,25 +103,6 @@ TEST(SettleEqualMatches, WithNothingToDecideTheFirstStays) {
   settle_equal_matches(scenes);
   EXPECT_EQ(scenes[0].mistake->id, "blinn");
   EXPECT_EQ(scenes[0].mistake->drawn_the_same.size(), 1u);
-}
-
-TEST(ContractUniforms, NormalMatrixIsTheInverseTransposeOfTheModelMatrix) {
-  SceneSpec scene;
-  scene.model.scale = {2.0f, 0.5f, 1.0f};
-  scene.model.rotate_degrees = {0, 30, 0};
-  const auto uniforms = contract_uniforms(scene);
-  const glm::mat4 model = std::get<glm::mat4>(find(uniforms, "uModel").value);
-  const glm::mat3 normal = std::get<glm::mat3>(find(uniforms, "uNormalMatrix").value);
-  // A normal stays perpendicular to a transformed tangent.
-  const glm::vec3 n = glm::normalize(glm::vec3(1, 1, 0));
-  const glm::vec3 tangent(1, -1, 0);  // perpendicular to n
-  EXPECT_NEAR(glm::dot(normal * n, glm::mat3(model) * tangent), 0.0f, 1e-5);
-  // ...which the model matrix itself does not keep under this scale.
-  EXPECT_GT(std::abs(glm::dot(glm::mat3(model) * n, glm::mat3(model) * tangent)), 0.5f);
-  EXPECT_EQ(std::get<int>(find(uniforms, "uNormalMap").value), 0);
-  EXPECT_EQ(std::get<int>(find(uniforms, "uAlbedoMap").value), 1);
-  EXPECT_FLOAT_EQ(std::get<float>(find(uniforms, "uGamma").value), 2.2f);
-  EXPECT_EQ(std::get<glm::vec3>(find(uniforms, "uCameraPos").value), scene.camera.eye);
 }
 
 TEST(ReadShader, MissingFileNamesIt) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
@@ -23,19 +24,40 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// What a [[generate]] entry may vary, in the order it is drawn. Every scene
-// draws three numbers for every one of them, varied or not, so that adding
-// or dropping one key leaves the values drawn for the others unchanged.
-enum Varied { kLightPosition, kLightColor, kAmbient, kKd, kKs, kShininess, kRotate, kScale };
-constexpr int kVariedCount = 8;
-const std::array<const char*, kVariedCount> kVariedNames = {
-    "light_position", "light_color", "ambient", "kd", "ks", "shininess", "rotate", "scale"};
+// What a [[generate]] entry may vary, in the order it is drawn: every scene
+// value the contract's uniforms take, in the order the uniforms are
+// declared, then the model's rotation and scale. Every scene draws numbers
+// for every one of them, varied or not (three, or as many as the value has
+// if that is more), so that adding or dropping one key leaves the values
+// drawn for the others unchanged.
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
 
-struct Range {
+struct Slot {
+  std::string key;             // a scene value's path, or "rotate" / "scale"
+  std::size_t components = 3;  // of the value
   bool present = false;
-  glm::vec3 min{0.0f};
-  glm::vec3 max{0.0f};
+  std::vector<float> min, max;
 };
+
+std::vector<Slot> slots_of(const Contract& contract) {
+  std::vector<Slot> slots;
+  for (const auto& u : contract.uniforms) {
+    if (u.source.kind != UniformSource::Kind::scene) continue;
+    if (std::any_of(slots.begin(), slots.end(),
+                    [&](const Slot& s) { return s.key == u.source.path; })) {
+      continue;
+    }
+    Slot slot;
+    slot.key = u.source.path;
+    slot.components = u.type == "vec2" ? 2 : u.type == "vec4" ? 4 : u.type == "vec3" ? 3 : 1;
+    slots.push_back(slot);
+  }
+  slots.push_back({"rotate", 3, false, {}, {}});
+  slots.push_back({"scale", 3, false, {}, {}});
+  return slots;
+}
 
 int errors_in(const Diagnostics& diagnostics) {
   int n = 0;
@@ -66,38 +88,91 @@ std::string not_defined(const std::string& what, const std::string& name,
   return message;
 }
 
-// Reads `key = { min = ..., max = ... }`; a scalar range (shininess) holds
-// its bounds in every component.
-void read_range(TableReader& parent, const std::string& key, bool scalar, Range& out,
+// Reads `{ min = ..., max = ... }` for `slot`: numbers, or arrays of as many
+// numbers as the value has.
+void read_range(const toml::table& t, const std::string& context, Slot& slot,
                 const std::string& file, Diagnostics& diagnostics) {
-  const toml::table* t = parent.table(key);
-  if (!t) return;
   const int errors_before = errors_in(diagnostics);
-  TableReader r(*t, "'" + key + "' of " + parent.context(), file, diagnostics);
-  if (scalar) {
-    float lo = 0.0f, hi = 0.0f;
-    r.number("min", lo, 0.0, 1e5, true);
-    r.number("max", hi, 0.0, 1e5, true);
-    out.min = glm::vec3(lo);
-    out.max = glm::vec3(hi);
-  } else {
-    r.vec3("min", out.min, true);
-    r.vec3("max", out.max, true);
-  }
+  TableReader r(t, context, file, diagnostics);
+  auto bound = [&](const char* key, std::vector<float>& out) {
+    const toml::node* n = r.node(key);
+    if (!n) {
+      diagnostics.error(file, line_of(t), context + " needs '" + key + "'");
+      return;
+    }
+    std::vector<double> numbers;
+    if (auto v = n->value<double>()) {
+      numbers.push_back(*v);
+    } else if (const toml::array* a = n->as_array()) {
+      for (const auto& e : *a) {
+        auto v2 = e.value<double>();
+        if (!v2) break;
+        numbers.push_back(*v2);
+      }
+      if (numbers.size() != a->size()) numbers.clear();
+    }
+    const bool finite = std::all_of(numbers.begin(), numbers.end(), [](double v) {
+      return std::abs(v) <= std::numeric_limits<float>::max();
+    });
+    if (numbers.size() != slot.components || !finite) {
+      std::string message = std::string("'") + key + "' of " + context + " must be ";
+      message += slot.components == 1 ? std::string("a finite number")
+                                      : std::to_string(slot.components) + " finite numbers";
+      diagnostics.error(file, line_of(*n), message);
+      return;
+    }
+    for (double v : numbers) out.push_back(static_cast<float>(v));
+  };
+  bound("min", slot.min);
+  bound("max", slot.max);
   r.finish();
   if (errors_in(diagnostics) > errors_before) return;
-  for (int c = 0; c < (scalar ? 1 : 3); ++c) {
-    if (out.min[c] <= out.max[c]) continue;
+  for (std::size_t c = 0; c < slot.components; ++c) {
+    if (slot.min[c] <= slot.max[c]) continue;
     std::ostringstream s;
-    s << "'" << key << "' of " << parent.context() << ": min " << out.min[c] << " exceeds max "
-      << out.max[c];
-    if (!scalar)
-      s << " (component "
-        << "xyz"[c] << ")";
-    diagnostics.error(file, line_of(*t), s.str());
+    s << context << ": min " << slot.min[c] << " exceeds max " << slot.max[c];
+    if (slot.components > 1) s << " (component " << "xyzw"[c] << ")";
+    diagnostics.error(file, line_of(t), s.str());
     return;
   }
-  out.present = true;
+  slot.present = true;
+}
+
+// Finds the ranges of a [[generate]] table: its keys beyond tasks, from,
+// count and seed, dotted (`light.position = { min = ..., max = ... }`) as
+// TOML nests them.
+void read_ranges(const toml::table& t, const std::string& prefix, const std::string& context,
+                 std::vector<Slot>& slots, const std::string& file, Diagnostics& diagnostics) {
+  static const std::vector<std::string> kEntryKeys = {"tasks", "from", "count", "seed"};
+  for (const auto& [key, node] : t) {
+    const std::string name = prefix + std::string(key.str());
+    if (prefix.empty() && contains(kEntryKeys, name)) continue;
+    const toml::table* inner = node.as_table();
+    if (inner && !inner->contains("min") && !inner->contains("max")) {
+      read_ranges(*inner, name + ".", context, slots, file, diagnostics);
+      continue;
+    }
+    auto slot = std::find_if(slots.begin(), slots.end(), [&](const Slot& s) { return s.key == name; });
+    if (slot == slots.end()) {
+      std::vector<std::string> keys;
+      for (const auto& s2 : slots) keys.push_back(s2.key);
+      std::string message = context + " varies '" + name +
+                            "', which is no scene value of the sheet's uniforms";
+      if (std::string guess = closest_name(name, keys); !guess.empty()) {
+        message += "; did you mean '" + guess + "'?";
+      } else {
+        message += "; it may vary " + join_names(keys);
+      }
+      diagnostics.error(file, line_of(node), message);
+      continue;
+    }
+    if (!inner) {
+      diagnostics.error(file, line_of(node),
+                        "'" + name + "' of " + context + " must be { min = ..., max = ... }");
+      continue;
+    }
+    read_range(*inner, "'" + name + "' of " + context, *slot, file, diagnostics);
+  }
 }
 
 // A uniform float in [0, 1) from the top 24 bits of one draw. Both the
@@ -112,43 +187,23 @@ float unit(std::mt19937& engine) {
 // contract an explicit fma differently on another machine.
 float lerp_exact(float min, float max, float u) { return std::fma(u, max - min, min); }
 
-void apply(int varied, const glm::vec3& v, SceneSpec& scene) {
-  switch (varied) {
-    case kLightPosition:
-      scene.light_position = v;
-      break;
-    case kLightColor:
-      scene.light_color = v;
-      break;
-    case kAmbient:
-      scene.ambient = v;
-      break;
-    case kKd:
-      scene.kd = v;
-      break;
-    case kKs:
-      scene.ks = v;
-      break;
-    case kShininess:
-      scene.shininess = v.x;
-      break;
-    case kRotate:
-      scene.model.rotate_degrees = v;
-      break;
-    case kScale:
-      scene.model.scale = v;
-      break;
-    default:
-      break;
+void apply(const Slot& slot, const std::vector<float>& v, SceneSpec& scene) {
+  if (slot.key == "rotate") {
+    scene.model.rotate_degrees = {v[0], v[1], v[2]};
+  } else if (slot.key == "scale") {
+    scene.model.scale = {v[0], v[1], v[2]};
+  } else {
+    SceneValue& value = scene.values[slot.key];
+    value.numbers.assign(v.begin(), v.end());
   }
 }
 
 // The `count` variations of `base` that `seed` draws.
 std::vector<SceneSpec> draw_scenes(const SceneSpec& base, int count, std::uint32_t seed,
-                                   const std::array<Range, kVariedCount>& ranges, int line) {
+                                   const std::vector<Slot>& slots, int line) {
   std::vector<std::string> varied;
-  for (int k = 0; k < kVariedCount; ++k)
-    if (ranges[k].present) varied.push_back(kVariedNames[k]);
+  for (const Slot& slot : slots)
+    if (slot.present) varied.push_back(slot.key);
   std::mt19937 engine(seed);
   std::vector<SceneSpec> out;
   for (int i = 1; i <= count; ++i) {
@@ -159,13 +214,14 @@ std::vector<SceneSpec> draw_scenes(const SceneSpec& base, int count, std::uint32
                         std::to_string(count) + ")";
     scene.line = line;
     scene.hidden = true;
-    for (int k = 0; k < kVariedCount; ++k) {
-      glm::vec3 u;
-      for (int c = 0; c < 3; ++c) u[c] = unit(engine);
-      if (!ranges[k].present) continue;
-      glm::vec3 v;
-      for (int c = 0; c < 3; ++c) v[c] = lerp_exact(ranges[k].min[c], ranges[k].max[c], u[c]);
-      apply(k, v, scene);
+    for (const Slot& slot : slots) {
+      std::vector<float> u(std::max<std::size_t>(3, slot.components));
+      for (float& c : u) c = unit(engine);
+      if (!slot.present) continue;
+      std::vector<float> v(slot.components);
+      for (std::size_t c = 0; c < slot.components; ++c)
+        v[c] = lerp_exact(slot.min[c], slot.max[c], u[c]);
+      apply(slot, v, scene);
     }
     out.push_back(std::move(scene));
   }
@@ -178,9 +234,6 @@ TaskSpec* find_task(SheetSpec& sheet, const std::string& id) {
   return nullptr;
 }
 
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
 
 }  // namespace
 
@@ -242,7 +295,14 @@ Result<SheetSpec> parse_grading(const toml::table& root, const std::string& file
         diagnostics.error(file, line_of(node), "scene '" + id + "' must be a table");
         continue;
       }
-      SceneSpec scene = read_scene(id, *t, dir, file, diagnostics);
+      // Without its public sheet a scene's keys cannot be told apart from
+      // typos: only its id counts, so that the rest is still checked.
+      if (!have_public) {
+        hidden_ids.push_back(id);
+        continue;
+      }
+      SceneSpec scene = read_scene(id, *t, sheet.contract, dir, file, diagnostics);
+      check_scene_values(scene, sheet.contract, file, diagnostics);
       if (!scene.hidden && t->contains("hidden")) {
         diagnostics.error(file, line_of_key(*t, "hidden"),
                           "scene '" + id +
@@ -327,15 +387,14 @@ Result<SheetSpec> parse_grading(const toml::table& root, const std::string& file
       std::string from;
       int count = 0;
       std::uint32_t seed = 0;
-      std::array<Range, kVariedCount> ranges;
+      std::vector<Slot> slots = slots_of(sheet.contract);
       r.strings("tasks", gen_tasks, true);
       r.string("from", from, true);
       r.number("count", count, 1, 64, true);
       r.number("seed", seed, 0, 4294967295.0, true);
-      for (int k = 0; k < kVariedCount; ++k) {
-        read_range(r, kVariedNames[k], k == kShininess, ranges[k], file, diagnostics);
-      }
+      for (const auto& [key, value] : *t) (void)r.node(std::string(key.str()));
       r.finish();
+      read_ranges(*t, "", r.context(), slots, file, diagnostics);
       std::vector<TaskSpec*> targets;
       for (const auto& id : gen_tasks) {
         if (TaskSpec* task = task_named(id, line_of_key(*t, "tasks"))) targets.push_back(task);
@@ -352,7 +411,7 @@ Result<SheetSpec> parse_grading(const toml::table& root, const std::string& file
         }
       }
       if (!base || errors_in(diagnostics) > errors_before) continue;
-      for (SceneSpec& scene : draw_scenes(*base, count, seed, ranges, line_of(*t))) {
+      for (SceneSpec& scene : draw_scenes(*base, count, seed, slots, line_of(*t))) {
         if (sheet.find_scene(scene.id)) {
           diagnostics.error(file, line_of(*t),
                             "the generated scene id '" + scene.id +

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <set>
@@ -13,6 +14,12 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path source_dir() { return SHADERGRADE_SOURCE_DIR; }
+
+// A scene value as a vec3, NaN where the scene has none.
+glm::vec3 v3(const SceneSpec& scene, const std::string& path) {
+  return scene.vec3_value(path, glm::vec3(std::nanf("")));
+}
+float num(const SceneSpec& scene, const std::string& path) { return v3(scene, path).x; }
 
 // An overlay as it would stand in grading/: its `sheet` is the course's
 // public Sheet 1.
@@ -34,8 +41,8 @@ tasks = ["gouraud", "phong"]
 from = "sphere-lowpoly"
 count = 2
 seed = 31337
-light_position = { min = [-3, 1, 1], max = [3, 4, 4] }
-shininess = { min = 8, max = 128 }
+light.position = { min = [-3, 1, 1], max = [3, 4, 4] }
+material.shininess = { min = 8, max = 128 }
 )";
 
 Result<SheetSpec> parse(const std::string& text) {
@@ -140,7 +147,7 @@ TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
   EXPECT_TRUE(ball->hidden);
   EXPECT_EQ(ball->line, line_with(kOverlay, "[scene.hidden-ball]"));
   EXPECT_EQ(ball->mesh.segments, 20);
-  EXPECT_FLOAT_EQ(ball->light_color.z, 0.25f);
+  EXPECT_FLOAT_EQ(v3(*ball, "light.color").z, 0.25f);
 
   // A drawn scene is its base with the varied keys replaced.
   const SceneSpec* base = sheet->find_scene("sphere-lowpoly");
@@ -149,18 +156,18 @@ TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
   EXPECT_TRUE(drawn->hidden);
   EXPECT_EQ(drawn->line, line_with(kOverlay, "[[generate]]"));
   EXPECT_EQ(drawn->mesh.canonical(), base->mesh.canonical());
-  EXPECT_EQ(drawn->light_color, base->light_color);
-  EXPECT_EQ(drawn->kd, base->kd);
-  EXPECT_NE(drawn->light_position, base->light_position);
+  EXPECT_EQ(v3(*drawn, "light.color"), v3(*base, "light.color"));
+  EXPECT_EQ(v3(*drawn, "material.kd"), v3(*base, "material.kd"));
+  EXPECT_NE(v3(*drawn, "light.position"), v3(*base, "light.position"));
   EXPECT_NE(drawn->description.find("seed 31337"), std::string::npos) << drawn->description;
   for (int i = 1; i <= 2; ++i) {
     const SceneSpec* s = sheet->find_scene("sphere-lowpoly-seed31337-" + std::to_string(i));
     ASSERT_NE(s, nullptr);
-    EXPECT_GE(s->shininess, 8.0f);
-    EXPECT_LT(s->shininess, 128.0f);
+    EXPECT_GE(num(*s, "material.shininess"), 8.0f);
+    EXPECT_LT(num(*s, "material.shininess"), 128.0f);
     for (int c = 0; c < 3; ++c) {
-      EXPECT_GE(s->light_position[c], glm::vec3(-3, 1, 1)[c]);
-      EXPECT_LT(s->light_position[c], glm::vec3(3, 4, 4)[c]);
+      EXPECT_GE(v3(*s, "light.position")[c], glm::vec3(-3, 1, 1)[c]);
+      EXPECT_LT(v3(*s, "light.position")[c], glm::vec3(3, 4, 4)[c]);
     }
   }
 }
@@ -183,20 +190,20 @@ TEST(Grading, TheSameSeedDrawsTheSameScenesAndAnotherSeedOthers) {
     const SceneSpec* sc = c->find_scene("sphere-lowpoly-seed31338-" + n);
     ASSERT_TRUE(sa && sb && sc);
     EXPECT_EQ(sa->canonical(), sb->canonical());
-    EXPECT_NE(sa->light_position, sc->light_position);
-    EXPECT_NE(sa->shininess, sc->shininess);
+    EXPECT_NE(v3(*sa, "light.position"), v3(*sc, "light.position"));
+    EXPECT_NE(num(*sa, "material.shininess"), num(*sc, "material.shininess"));
   }
-  EXPECT_NE(a->find_scene("sphere-lowpoly-seed31337-1")->light_position,
-            a->find_scene("sphere-lowpoly-seed31337-2")->light_position);
+  EXPECT_NE(v3(*a->find_scene("sphere-lowpoly-seed31337-1"), "light.position"),
+            v3(*a->find_scene("sphere-lowpoly-seed31337-2"), "light.position"));
 
   // Drawing more scenes, or varying one more key, leaves the values drawn
   // before as they were: a tutor can extend a set without changing it.
-  auto more = parse(replaced(replaced(kOverlay, "count = 2", "count = 3"), "shininess = {",
-                             "ks = { min = [0, 0, 0], max = [1, 1, 1] }\nshininess = {"));
+  auto more = parse(replaced(replaced(kOverlay, "count = 2", "count = 3"), "material.shininess = {",
+                             "material.ks = { min = [0, 0, 0], max = [1, 1, 1] }\nmaterial.shininess = {"));
   ASSERT_TRUE(more.ok()) << more.diagnostics().to_string();
   for (const char* id : {"sphere-lowpoly-seed31337-1", "sphere-lowpoly-seed31337-2"}) {
-    EXPECT_EQ(more->find_scene(id)->light_position, a->find_scene(id)->light_position) << id;
-    EXPECT_EQ(more->find_scene(id)->shininess, a->find_scene(id)->shininess) << id;
+    EXPECT_EQ(v3(*more->find_scene(id), "light.position"), v3(*a->find_scene(id), "light.position")) << id;
+    EXPECT_EQ(num(*more->find_scene(id), "material.shininess"), num(*a->find_scene(id), "material.shininess")) << id;
   }
   EXPECT_NE(more->find_scene("sphere-lowpoly-seed31337-3"), nullptr);
 }
@@ -211,19 +218,19 @@ TEST(Grading, TheDrawIsPinnedToTheStandardsSequence) {
   ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
   const SceneSpec* s = sheet->find_scene("sphere-lowpoly-seed5489-1");
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ(s->light_position.x, static_cast<float>(3499211612u >> 8) * 0x1p-24f);
-  EXPECT_EQ(s->light_position.y, static_cast<float>(581869302u >> 8) * 0x1p-24f);
-  EXPECT_EQ(s->light_position.z, static_cast<float>(3890346734u >> 8) * 0x1p-24f);
+  EXPECT_EQ(v3(*s, "light.position").x, static_cast<float>(3499211612u >> 8) * 0x1p-24f);
+  EXPECT_EQ(v3(*s, "light.position").y, static_cast<float>(581869302u >> 8) * 0x1p-24f);
+  EXPECT_EQ(v3(*s, "light.position").z, static_cast<float>(3890346734u >> 8) * 0x1p-24f);
 }
 
 TEST(Grading, UnknownKeysAreReportedWithLineAndSuggestion) {
-  std::string text = replaced(kOverlay, "light_position = {", "light_positon = {");
+  std::string text = replaced(kOverlay, "light.position = {", "light.positon = {");
   text = replaced(text, "sheet = ", "baked_image = \"x\"\nsheet = ");
   text = replaced(text, "[[hidden]]", "[[hiden]]");
   auto sheet = parse(text);
   ASSERT_FALSE(sheet.ok());
   const Diagnostics& d = sheet.diagnostics();
-  EXPECT_TRUE(has_error(d, line_with(text, "light_positon"), "did you mean 'light_position'"))
+  EXPECT_TRUE(has_error(d, line_with(text, "light.positon"), "did you mean 'light.position'"))
       << d.to_string();
   EXPECT_TRUE(has_error(d, line_with(text, "baked_image = "), "did you mean 'baked_images'"));
   EXPECT_TRUE(has_error(d, line_with(text, "[[hiden]]"), "did you mean 'hidden'"));
@@ -267,7 +274,7 @@ TEST(Grading, RangesAndCountsAreChecked) {
   ASSERT_FALSE(sheet.ok());
   const Diagnostics& d = sheet.diagnostics();
   EXPECT_TRUE(has_error(d, line_with(text, "max = [3, 0, 4]"),
-                        "'light_position' of [[generate]] #1: min 1 exceeds max 0 (component y)"))
+                        "'light.position' of [[generate]] #1: min 1 exceeds max 0 (component y)"))
       << d.to_string();
   EXPECT_TRUE(has_error(d, line_with(text, "min = 200"), "min 200 exceeds max 128"));
   EXPECT_TRUE(has_error(d, line_with(text, "count = 0"), "'count' in [[generate]] #2 is 0"));
@@ -386,10 +393,10 @@ TEST(Grading, TheCourseGradingFileLoads) {
     for (const SceneSpec* s : hidden) {
       // A normal-mapping or gamma scene without its texture tests nothing.
       if (task.id == "normalmap") {
-        EXPECT_TRUE(s->normal_map.has_value()) << s->id;
+        EXPECT_TRUE(s->images.count("normal_map")) << s->id;
       }
       if (task.id == "gamma") {
-        EXPECT_TRUE(s->albedo_map.has_value()) << s->id;
+        EXPECT_TRUE(s->images.count("albedo_map")) << s->id;
       }
     }
   }

@@ -19,35 +19,329 @@ namespace fs = std::filesystem;
 namespace spec_detail {
 namespace {
 
-const std::vector<std::string> kGlslTypes = {"float", "int",   "bool",      "vec2",       "vec3",
-                                             "vec4",  "mat2",  "mat3",      "mat4",       "ivec2",
-                                             "ivec3", "ivec4", "sampler2D", "samplerCube"};
+// The types a contract's variables may have: GLSL 3.30's that a sheet needs.
+const std::vector<std::string> kUniformTypes = {
+    "float", "int", "bool", "vec2", "vec3", "vec4", "mat3", "mat4",
+    "sampler2D", "samplerCube", "sampler2DShadow"};
+const std::vector<std::string> kAttributeTypes = {"float", "vec2", "vec3", "vec4"};
+const std::vector<std::string> kOutputTypes = {"float", "vec2", "vec3", "vec4"};
+const std::vector<std::string> kSemantics = {"position", "normal", "uv"};
+const std::vector<std::string> kRecipes = {"image", "averaged-normals", "lean-first",
+                                           "lean-second"};
 
-void read_interface_list(TableReader& parent, const std::string& key, bool with_location,
-                         std::vector<InterfaceVariable>& out, const std::string& file,
-                         Diagnostics& diagnostics) {
-  const toml::array* list = parent.array(key);
-  if (!list) return;
-  for (const auto& entry : *list) {
+// How many numbers a value of this type holds; 0 for the opaque types.
+std::size_t components_of(const std::string& type) {
+  if (type == "float" || type == "int" || type == "bool") return 1;
+  if (type == "vec2") return 2;
+  if (type == "vec3") return 3;
+  if (type == "vec4") return 4;
+  if (type == "mat3") return 9;
+  if (type == "mat4") return 16;
+  return 0;
+}
+
+bool is_sampler(const std::string& type) { return type.starts_with("sampler"); }
+
+bool check_type(const std::string& type, const std::vector<std::string>& allowed,
+                const std::string& what, const std::string& file, int line,
+                Diagnostics& diagnostics) {
+  if (type.empty() || std::find(allowed.begin(), allowed.end(), type) != allowed.end()) return true;
+  diagnostics.error(file, line,
+                    "'" + type + "' is not a type the harness binds to " + what + " (" +
+                        join_names(allowed, " or ") + ")");
+  return false;
+}
+
+// A number, a boolean, or an array of numbers, as doubles; nullopt otherwise.
+std::optional<std::vector<double>> numbers_of(const toml::node& node) {
+  auto finite = [](double v) { return std::abs(v) <= std::numeric_limits<float>::max(); };
+  if (auto b = node.value_exact<bool>()) return std::vector<double>{*b ? 1.0 : 0.0};
+  if (auto v = node.value<double>()) {
+    if (!finite(*v)) return std::nullopt;
+    return std::vector<double>{*v};
+  }
+  const toml::array* a = node.as_array();
+  if (!a || a->empty() || a->size() > 16) return std::nullopt;
+  std::vector<double> out;
+  for (const auto& e : *a) {
+    auto v = e.value<double>();
+    if (!v || !finite(*v)) return std::nullopt;
+    out.push_back(*v);
+  }
+  return out;
+}
+
+TextureRecipe read_recipe_keys(TableReader& r, TextureRecipe recipe, const std::string& file,
+                               Diagnostics& diagnostics) {
+  if (const toml::node* n = r.node("image")) {
+    if (auto v = n->value<std::string>()) recipe.image = *v;
+    else diagnostics.error(file, line_of(*n), "'image' in " + r.context() + " must be a string");
+  }
+  std::string make = recipe.make;
+  r.string("make", make);
+  if (std::find(kRecipes.begin(), kRecipes.end(), make) == kRecipes.end()) {
+    diagnostics.error(file, r.line(),
+                      "'make' in " + r.context() + " is '" + make + "'; the harness makes " +
+                          join_names(kRecipes, " or "));
+  } else {
+    recipe.make = make;
+  }
+  if (const toml::node* n = r.node("bits")) {
+    auto v = n->value<double>();
+    if (v && (*v == 8 || *v == 16)) {
+      recipe.bits = static_cast<int>(*v);
+    } else {
+      diagnostics.error(file, line_of(*n), "'bits' in " + r.context() + " must be 8 or 16");
+    }
+  }
+  std::string encoding = recipe.srgb ? "srgb" : "linear";
+  r.string("encoding", encoding);
+  if (encoding != "srgb" && encoding != "linear") {
+    diagnostics.error(file, r.line(),
+                      "'encoding' in " + r.context() + " must be \"linear\" or \"srgb\"");
+  }
+  recipe.srgb = encoding == "srgb";
+  std::string filter = recipe.mipmaps ? "trilinear" : "bilinear";
+  r.string("filter", filter);
+  if (filter != "trilinear" && filter != "bilinear") {
+    diagnostics.error(file, r.line(),
+                      "'filter' in " + r.context() + " must be \"trilinear\" or \"bilinear\"");
+  }
+  recipe.mipmaps = filter == "trilinear";
+  std::string wrap = recipe.repeat ? "repeat" : "clamp";
+  r.string("wrap", wrap);
+  if (wrap != "repeat" && wrap != "clamp") {
+    diagnostics.error(file, r.line(),
+                      "'wrap' in " + r.context() + " must be \"repeat\" or \"clamp\"");
+  }
+  recipe.repeat = wrap == "repeat";
+  r.boolean("from_averaged_normals", recipe.from_averaged_normals);
+  if (recipe.srgb && recipe.bits != 8) {
+    diagnostics.error(file, r.line(),
+                      r.context() + ": sRGB textures have 8 bits; set bits = 8 with encoding = "
+                                    "\"srgb\"");
+  }
+  return recipe;
+}
+
+// `uniforms` of [interface]: each with exactly one of source, value, texture.
+void read_uniforms(const toml::array& list, Contract& contract, TextureSettings& textures,
+                   const std::string& file, Diagnostics& diagnostics) {
+  std::set<std::string> seen;
+  for (const auto& entry : list) {
     const toml::table* t = entry.as_table();
     if (!t) {
-      diagnostics.error(
-          file, line_of(entry),
-          "each entry of interface." + key + " must be a table { name = ..., type = ... }");
+      diagnostics.error(file, line_of(entry),
+                        "each entry of interface.uniforms must be a table { name = ..., type = "
+                        "..., source = ... }");
+      continue;
+    }
+    ContractUniform u;
+    u.line = line_of(*t);
+    TableReader r(*t, "interface.uniforms", file, diagnostics);
+    r.string("name", u.name, true);
+    r.string("type", u.type, true);
+    const std::string context = "uniform '" + u.name + "'";
+    if (!u.name.empty() && !seen.insert(u.name).second) {
+      diagnostics.error(file, u.line, context + " is declared twice");
+    }
+    const bool known_type = check_type(u.type, kUniformTypes, "a uniform", file, u.line,
+                                       diagnostics);
+    const toml::node* source = r.node("source");
+    const toml::node* value = r.node("value");
+    const toml::node* texture = r.node("texture");
+    const toml::node* fallback = r.node("default");
+    const int given = (source != nullptr) + (value != nullptr) + (texture != nullptr);
+    if (given != 1) {
+      diagnostics.error(file, u.line,
+                        context + (given == 0 ? " has no source" : " has more than one source") +
+                            ": give exactly one of 'source' (a scene value such as "
+                            "\"light.position\", or a derived value such as \"normal_matrix\"), "
+                            "'value' (a constant) or 'texture' (for a sampler)");
+      continue;
+    }
+    const std::size_t components = components_of(u.type);
+    auto numbers_for = [&](const toml::node& n, const std::string& key)
+        -> std::optional<std::vector<double>> {
+      auto numbers = numbers_of(n);
+      if (!numbers || numbers->size() != components) {
+        diagnostics.error(file, line_of(n),
+                          "'" + key + "' of " + context + " must be " +
+                              (components == 1 ? std::string("one finite number")
+                                               : std::to_string(components) + " finite numbers") +
+                              " for its type " + u.type);
+        return std::nullopt;
+      }
+      return numbers;
+    };
+    if (texture) {
+      u.source.kind = UniformSource::Kind::texture;
+      if (known_type && u.type != "sampler2D") {
+        diagnostics.error(file, u.line,
+                          context + " is a " + u.type +
+                              ": this harness makes 2D textures from scene images; a " + u.type +
+                              " needs a render pass, which sheets cannot declare yet");
+        continue;
+      }
+      const toml::table* tt = texture->as_table();
+      if (!tt) {
+        diagnostics.error(file, line_of(*texture),
+                          "'texture' of " + context + " must be a table { image = ... }");
+        continue;
+      }
+      TableReader tr(*tt, "the texture of " + context, file, diagnostics);
+      TextureRecipe recipe;
+      recipe.sampler = u.name;
+      recipe.line = line_of(*tt);
+      recipe.unit = static_cast<int>(textures.recipes.size());
+      recipe = read_recipe_keys(tr, recipe, file, diagnostics);
+      if (recipe.image.empty()) {
+        diagnostics.error(file, recipe.line, "the texture of " + context + " needs 'image'");
+      }
+      textures.recipes.push_back(recipe);
+      u.source.texture = u.name;
+    } else if (is_sampler(u.type)) {
+      diagnostics.error(file, u.line, context + " is a sampler: give it a 'texture'");
+      continue;
+    } else if (value) {
+      u.source.kind = UniformSource::Kind::constant;
+      if (auto numbers = numbers_for(*value, "value")) u.source.numbers = *numbers;
+    } else if (auto path = source->value<std::string>()) {
+      u.source.path = *path;
+      const auto& derived = derived_sources();
+      auto it = std::find_if(derived.begin(), derived.end(),
+                             [&](const auto& d) { return d.first == *path; });
+      if (it != derived.end()) {
+        u.source.kind = UniformSource::Kind::derived;
+        if (known_type && it->second != u.type) {
+          diagnostics.error(file, line_of(*source),
+                            context + " is declared " + u.type + ", but '" + *path + "' is a " +
+                                it->second);
+        }
+      } else if (const std::size_t dot = path->find('.');
+                 dot != std::string::npos && path->substr(dot + 1) == "scale") {
+        // A value a texture's recipe gives: "<sampler>.scale".
+        u.source.kind = UniformSource::Kind::texture_value;
+        u.source.texture = path->substr(0, dot);
+        u.source.path = "scale";
+      } else {
+        u.source.kind = UniformSource::Kind::scene;
+        if (path->empty() || path->front() == '.' || path->back() == '.') {
+          diagnostics.error(file, line_of(*source),
+                            "'source' of " + context + " is not a scene value's path");
+        }
+        if (known_type && components == 0) {
+          diagnostics.error(file, u.line, context + " of type " + u.type +
+                                              " cannot take a scene value");
+        } else if (known_type && components > 4) {
+          diagnostics.error(file, line_of(*source),
+                            context + " is a " + u.type + "; matrices come from derived sources (" +
+                                "model, view, projection, normal_matrix ...), not from scenes");
+        }
+      }
+    } else {
+      diagnostics.error(file, line_of(*source),
+                        "'source' of " + context + " must be a string such as \"light.position\"");
+    }
+    if (fallback) {
+      if (u.source.kind != UniformSource::Kind::scene || !source) {
+        diagnostics.error(file, line_of(*fallback),
+                          "'default' of " + context + " is for scene values only");
+      } else if (auto numbers = numbers_for(*fallback, "default")) {
+        u.source.numbers = *numbers;
+        u.source.has_default = true;
+      }
+    }
+    contract.uniforms.push_back(std::move(u));
+  }
+  // A value of a texture must name a sampler whose recipe gives it.
+  for (const auto& u : contract.uniforms) {
+    if (u.source.kind != UniformSource::Kind::texture_value) continue;
+    const TextureRecipe* recipe = textures.find(u.source.texture);
+    if (!recipe) {
+      diagnostics.error(file, u.line,
+                        "uniform '" + u.name + "' takes '" + u.source.texture +
+                            ".scale', but no sampler '" + u.source.texture + "' has a texture");
+    } else if (!recipe->make.starts_with("lean-")) {
+      diagnostics.error(file, u.line,
+                        "uniform '" + u.name + "' takes the scale of '" + u.source.texture +
+                            "', whose texture (make = \"" + recipe->make + "\") has none; only "
+                            "the LEAN textures give a scale");
+    } else if (u.type != "float") {
+      diagnostics.error(file, u.line, "uniform '" + u.name + "' takes a scale: declare it float");
+    }
+  }
+}
+
+void read_attributes(const toml::array& list, Contract& contract, const std::string& file,
+                     Diagnostics& diagnostics) {
+  std::set<int> locations;
+  for (const auto& entry : list) {
+    const toml::table* t = entry.as_table();
+    if (!t) {
+      diagnostics.error(file, line_of(entry),
+                        "each entry of interface.attributes must be a table { name = ..., type "
+                        "= ..., location = ..., semantic = ... }");
+      continue;
+    }
+    ContractAttribute a;
+    a.line = line_of(*t);
+    TableReader r(*t, "interface.attributes", file, diagnostics);
+    r.string("name", a.name, true);
+    r.string("type", a.type, true);
+    r.number("location", a.location, 0, 15, true);
+    r.string("semantic", a.semantic, true);
+    check_type(a.type, kAttributeTypes, "a vertex attribute", file, a.line, diagnostics);
+    if (!a.semantic.empty() &&
+        std::find(kSemantics.begin(), kSemantics.end(), a.semantic) == kSemantics.end()) {
+      diagnostics.error(file, a.line,
+                        "attribute '" + a.name + "' reads '" + a.semantic +
+                            "'; the meshes give " + join_names(kSemantics, " or "));
+    }
+    if (!locations.insert(a.location).second) {
+      diagnostics.error(file, a.line,
+                        "attribute '" + a.name + "' takes location " + std::to_string(a.location) +
+                            ", which another attribute has");
+    }
+    contract.attributes.push_back(a);
+  }
+}
+
+void read_outputs(const toml::array& list, std::vector<InterfaceVariable>& out,
+                  const std::string& file, Diagnostics& diagnostics) {
+  for (const auto& entry : list) {
+    const toml::table* t = entry.as_table();
+    if (!t) {
+      diagnostics.error(file, line_of(entry),
+                        "each entry of interface.outputs must be a table { name = ..., type = "
+                        "..., location = ... }");
       continue;
     }
     InterfaceVariable v;
-    TableReader r(*t, "interface." + key, file, diagnostics);
+    TableReader r(*t, "interface.outputs", file, diagnostics);
     r.string("name", v.name, true);
     r.string("type", v.type, true);
-    if (with_location) r.number("location", v.location, 0, 15);
-    if (!v.type.empty() &&
-        std::find(kGlslTypes.begin(), kGlslTypes.end(), v.type) == kGlslTypes.end()) {
-      diagnostics.error(file, line_of(*t),
-                        "'" + v.type + "' is not a GLSL type the harness knows (" +
-                            join_names(kGlslTypes, " or ") + ")");
-    }
+    r.number("location", v.location, 0, 15);
+    check_type(v.type, kOutputTypes, "a fragment output", file, line_of(*t), diagnostics);
     out.push_back(v);
+  }
+}
+
+void read_image_slots(const toml::table& images, Contract& contract, const std::string& file,
+                      Diagnostics& diagnostics) {
+  for (const auto& [key, node] : images) {
+    ImageSlot slot;
+    slot.id = std::string(key.str());
+    slot.line = line_of(node);
+    const toml::table* t = node.as_table();
+    if (!t) {
+      diagnostics.error(file, slot.line, "image '" + slot.id + "' must be a table");
+      continue;
+    }
+    TableReader r(*t, "image '" + slot.id + "'", file, diagnostics);
+    r.boolean("height_maps", slot.height_maps);
+    r.vec3("missing", slot.missing, true);
+    contract.images.push_back(slot);
   }
 }
 
@@ -135,13 +429,96 @@ TextureSpec read_texture(const toml::table& t, const std::string& context, bool 
 
 }  // namespace
 
-SceneSpec read_scene(const std::string& id, const toml::table& t, const fs::path& dir,
-                     const std::string& file, Diagnostics& diagnostics) {
+namespace {
+
+// The structural keys of a scene; every other key is an image of the sheet
+// or a value (a table of values) that the sheet's uniforms take.
+const std::vector<std::string> kSceneKeys = {"description", "hidden", "mesh", "model",
+                                             "camera", "resolution", "background"};
+
+void read_values(const toml::table& t, const std::string& prefix,
+                 const std::vector<std::string>& skip, SceneSpec& scene,
+                 const std::string& context, const std::string& file, Diagnostics& diagnostics) {
+  for (const auto& [key, node] : t) {
+    if (std::find(skip.begin(), skip.end(), std::string(key.str())) != skip.end()) continue;
+    const std::string path = prefix + std::string(key.str());
+    // A near miss of a structural key is a typo, not a value.
+    if (std::string guess = closest_name(path, skip); !guess.empty()) {
+      diagnostics.error(file, line_of(node),
+                        "unknown key '" + path + "' in " + context + "; did you mean '" + guess +
+                            "'?");
+      continue;
+    }
+    if (const toml::table* inner = node.as_table()) {
+      read_values(*inner, path + ".", {}, scene, context, file, diagnostics);
+    } else if (auto numbers = numbers_of(node); numbers && numbers->size() <= 4) {
+      scene.values[path] = {*numbers, line_of(node)};
+    } else if (node.is_string() && !prefix.empty() &&
+               (key.str() == "file" || key.str() == "height")) {
+      diagnostics.error(file, line_of(node),
+                        "'" + path + "' in " + context +
+                            " is text, but scene values are numbers; an image a scene gives "
+                            "must be declared by the sheet as [image." +
+                            path.substr(0, path.find('.')) + "]");
+    } else {
+      diagnostics.error(file, line_of(node),
+                        "'" + path + "' in " + context +
+                            " must be a number (finite), true or false, or 2 to 4 numbers such "
+                            "as [1, 0, 0]");
+    }
+  }
+}
+
+}  // namespace
+
+void check_scene_values(const SceneSpec& scene, const Contract& contract, const std::string& file,
+                        Diagnostics& diagnostics) {
+  const std::string context = "scene '" + scene.id + "'";
+  std::vector<std::string> taken;
+  for (const auto& u : contract.uniforms)
+    if (u.source.kind == UniformSource::Kind::scene) taken.push_back(u.source.path);
+  for (const auto& [path, value] : scene.values) {
+    const ContractUniform* u = contract.uniform_from(path);
+    if (!u) {
+      std::string message =
+          "unknown key '" + path + "' in " + context + ": no uniform of the sheet takes it";
+      if (std::string guess = closest_name(path, taken); !guess.empty()) {
+        message += "; did you mean '" + guess + "'?";
+      } else if (!taken.empty()) {
+        message += " (the scene values it takes are " + join_names(taken) + ")";
+      }
+      diagnostics.error(file, value.line, message);
+      continue;
+    }
+    if (value.numbers.size() != components_of(u->type)) {
+      diagnostics.error(file, value.line,
+                        "'" + path + "' in " + context + " has " +
+                            std::to_string(value.numbers.size()) + " number(s), but uniform '" +
+                            u->name + "' is a " + u->type);
+    }
+  }
+  for (const auto& u : contract.uniforms) {
+    if (u.source.kind != UniformSource::Kind::scene || u.source.has_default) continue;
+    if (!scene.values.count(u.source.path)) {
+      diagnostics.error(file, scene.line,
+                        context + " gives no '" + u.source.path + "', which uniform '" + u.name +
+                            "' takes and which has no default");
+    }
+  }
+}
+
+SceneSpec read_scene(const std::string& id, const toml::table& t, const Contract& contract,
+                     const fs::path& dir, const std::string& file, Diagnostics& diagnostics) {
   SceneSpec s;
   s.id = id;
   s.line = line_of(t);
   const std::string context = "scene '" + id + "'";
+  // Structural keys and images by the reader, the rest as values, checked
+  // against what the contract's uniforms take.
+  std::vector<std::string> known = kSceneKeys;
+  for (const auto& image : contract.images) known.push_back(image.id);
   TableReader r(t, context, file, diagnostics);
+  for (const auto& [key, node] : t) (void)r.node(std::string(key.str()));
   r.string("description", s.description);
   r.boolean("hidden", s.hidden);
   if (const toml::table* mesh = r.table("mesh", true)) {
@@ -162,25 +539,13 @@ SceneSpec read_scene(const std::string& id, const toml::table& t, const fs::path
     c.number("near", s.camera.near_plane, 1e-6, 1e6);
     c.number("far", s.camera.far_plane, 1e-6, 1e9);
   }
-  if (const toml::table* light = r.table("light")) {
-    TableReader l(*light, context + " light", file, diagnostics);
-    l.vec3("position", s.light_position);
-    l.vec3("color", s.light_color);
+  for (const auto& image : contract.images) {
+    if (const toml::table* it = r.table(image.id)) {
+      s.images[image.id] =
+          read_texture(*it, context + " " + image.id, image.height_maps, dir, file, diagnostics);
+    }
   }
-  r.vec3("ambient", s.ambient);
-  if (const toml::table* material = r.table("material")) {
-    TableReader m(*material, context + " material", file, diagnostics);
-    m.vec3("kd", s.kd);
-    m.vec3("ks", s.ks);
-    m.number("shininess", s.shininess, 0.0, 1e5);
-  }
-  r.number("gamma", s.gamma, 0.1, 10.0);
-  if (const toml::table* nm = r.table("normal_map")) {
-    s.normal_map = read_texture(*nm, context + " normal_map", true, dir, file, diagnostics);
-  }
-  if (const toml::table* albedo = r.table("albedo_map")) {
-    s.albedo_map = read_texture(*albedo, context + " albedo_map", false, dir, file, diagnostics);
-  }
+  read_values(t, "", known, s, context, file, diagnostics);
   if (const toml::node* res = r.node("resolution")) {
     const toml::array* a = res->as_array();
     // Read as doubles and checked here: toml++'s value<int64_t>() converts a
@@ -248,18 +613,115 @@ std::string TextureSpec::canonical() const {
   return s.str();
 }
 
-std::string TextureSettings::canonical() const {
+std::string TextureRecipe::canonical() const {
   std::ostringstream s;
-  s << "textures normal_bits=" << normal_map_bits << " lean=" << lean << " lean_bits=" << lean_bits
-    << " lean_srgb=" << lean_srgb << " lean_average_normals=" << lean_average_normals;
+  s << "texture " << sampler << " unit=" << unit << " image=" << image << " make=" << make
+    << " bits=" << bits << " srgb=" << srgb << " mipmaps=" << mipmaps << " repeat=" << repeat
+    << " averaged=" << from_averaged_normals;
   return s.str();
+}
+
+const TextureRecipe* TextureSettings::find(const std::string& sampler) const {
+  for (const auto& r : recipes)
+    if (r.sampler == sampler) return &r;
+  return nullptr;
+}
+
+std::string TextureSettings::canonical() const {
+  std::string out;
+  for (const auto& r : recipes) out += r.canonical() + '\n';
+  return out;
+}
+
+const ContractUniform* Contract::find_uniform(const std::string& name) const {
+  for (const auto& u : uniforms)
+    if (u.name == name) return &u;
+  return nullptr;
+}
+
+const ImageSlot* Contract::find_image(const std::string& id) const {
+  for (const auto& i : images)
+    if (i.id == id) return &i;
+  return nullptr;
+}
+
+const ContractUniform* Contract::uniform_from(const std::string& path) const {
+  for (const auto& u : uniforms) {
+    if ((u.source.kind == UniformSource::Kind::scene ||
+         u.source.kind == UniformSource::Kind::derived) &&
+        u.source.path == path) {
+      return &u;
+    }
+  }
+  return nullptr;
 }
 
 namespace {
 std::ostream& operator<<(std::ostream& s, const glm::vec3& v) {
   return s << '[' << v.x << ',' << v.y << ',' << v.z << ']';
 }
+
+// Numbers as the renderer gets them: floats, to 9 digits.
+std::ostream& write_numbers(std::ostream& s, const std::vector<double>& numbers) {
+  s << '[';
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    s << (i ? "," : "") << static_cast<float>(numbers[i]);
+  return s << ']';
+}
 }  // namespace
+
+std::string Contract::canonical() const {
+  std::ostringstream s;
+  s.precision(9);
+  for (const auto& a : attributes)
+    s << "attribute " << a.name << ' ' << a.type << " @" << a.location << ' ' << a.semantic
+      << '\n';
+  for (const auto& u : uniforms) {
+    s << "uniform " << u.name << ' ' << u.type << " kind=" << static_cast<int>(u.source.kind)
+      << " path=" << u.source.path << " texture=" << u.source.texture
+      << " default=" << u.source.has_default << ' ';
+    write_numbers(s, u.source.numbers) << '\n';
+  }
+  for (const auto& i : images)
+    s << "image " << i.id << " height=" << i.height_maps << " missing=" << i.missing << '\n';
+  return s.str();
+}
+
+const std::vector<std::pair<std::string, std::string>>& derived_sources() {
+  static const std::vector<std::pair<std::string, std::string>> sources = {
+      {"model", "mat4"},
+      {"view", "mat4"},
+      {"projection", "mat4"},
+      {"model_view", "mat4"},
+      {"view_projection", "mat4"},
+      {"model_view_projection", "mat4"},
+      {"inverse_view", "mat4"},
+      {"normal_matrix", "mat3"},       // transpose(inverse(mat3(model))): world space
+      {"view_normal_matrix", "mat3"},  // transpose(inverse(mat3(view * model))): eye space
+      {"camera.position", "vec3"},
+      {"camera.target", "vec3"},
+      {"camera.direction", "vec3"},    // unit vector from the eye to the target
+      {"viewport", "vec2"},            // width and height in pixels
+  };
+  return sources;
+}
+
+glm::vec3 SceneSpec::vec3_value(const std::string& path, glm::vec3 fallback) const {
+  auto it = values.find(path);
+  if (it == values.end() || it->second.numbers.empty()) return fallback;
+  const auto& n = it->second.numbers;
+  if (n.size() == 1) return glm::vec3(static_cast<float>(n[0]));
+  glm::vec3 v = fallback;
+  for (std::size_t i = 0; i < 3 && i < n.size(); ++i) v[static_cast<int>(i)] = static_cast<float>(n[i]);
+  return v;
+}
+
+void SceneSpec::set_value(const std::string& path, const glm::vec3& value) {
+  SceneValue& slot = values[path];
+  const std::size_t size = slot.numbers.empty() ? 3 : slot.numbers.size();
+  slot.numbers.assign(size, 0.0);
+  for (std::size_t i = 0; i < size && i < 3; ++i) slot.numbers[i] = value[static_cast<int>(i)];
+}
 
 std::string SceneSpec::canonical() const {
   std::ostringstream s;
@@ -268,12 +730,13 @@ std::string SceneSpec::canonical() const {
     << mesh.canonical() << '\n'
     << "model " << model.translate << model.rotate_degrees << model.scale << '\n'
     << "camera " << camera.eye << camera.target << camera.up << camera.fov_degrees << ','
-    << camera.near_plane << ',' << camera.far_plane << '\n'
-    << "light " << light_position << light_color << " ambient " << ambient << '\n'
-    << "material " << kd << ks << shininess << " gamma " << gamma << '\n'
-    << "normal " << (normal_map ? normal_map->canonical() : "none") << '\n'
-    << "albedo " << (albedo_map ? albedo_map->canonical() : "none") << '\n'
-    << "size " << width << 'x' << height << " background " << background << '\n';
+    << camera.near_plane << ',' << camera.far_plane << '\n';
+  for (const auto& [path, value] : values) {
+    s << "value " << path << '=';
+    write_numbers(s, value.numbers) << '\n';
+  }
+  for (const auto& [slot, image] : images) s << "image " << slot << '=' << image.canonical() << '\n';
+  s << "size " << width << 'x' << height << " background " << background << '\n';
   return s.str();
 }
 
@@ -325,17 +788,41 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
     if (!student.empty()) sheet.default_student_dir = (dir / student).lexically_normal();
   }
 
+  const std::size_t errors_before_contract = diagnostics.size();
+  if (const toml::table* images = top.table("image")) {
+    read_image_slots(*images, sheet.contract, display_path, diagnostics);
+  }
   if (const toml::table* iface = top.table("interface", true)) {
     TableReader r(*iface, "[interface]", display_path, diagnostics);
-    read_interface_list(r, "attributes", true, sheet.interface.attributes, display_path,
-                        diagnostics);
-    read_interface_list(r, "uniforms", false, sheet.interface.uniforms, display_path, diagnostics);
-    read_interface_list(r, "outputs", true, sheet.interface.outputs, display_path, diagnostics);
+    if (const toml::array* a = r.array("attributes", true)) {
+      read_attributes(*a, sheet.contract, display_path, diagnostics);
+    }
+    if (const toml::array* u = r.array("uniforms")) {
+      read_uniforms(*u, sheet.contract, sheet.textures, display_path, diagnostics);
+    }
+    if (const toml::array* o = r.array("outputs", true)) {
+      read_outputs(*o, sheet.interface.outputs, display_path, diagnostics);
+    }
   }
+  for (const auto& recipe : sheet.textures.recipes) {
+    if (!recipe.image.empty() && !sheet.contract.find_image(recipe.image)) {
+      std::vector<std::string> ids;
+      for (const auto& i : sheet.contract.images) ids.push_back(i.id);
+      std::string message = "the texture of '" + recipe.sampler + "' is made from image '" +
+                            recipe.image + "', which no [image." + recipe.image + "] declares";
+      if (std::string guess = closest_name(recipe.image, ids); !guess.empty()) {
+        message += "; did you mean '" + guess + "'?";
+      }
+      diagnostics.error(display_path, recipe.line, message);
+    }
+  }
+  // Validation sees the contract as the shader interface it checks.
+  for (const auto& a : sheet.contract.attributes)
+    sheet.interface.attributes.push_back({a.name, a.type, a.location});
+  for (const auto& u : sheet.contract.uniforms)
+    sheet.interface.uniforms.push_back({u.name, u.type, -1});
 
-  if (const toml::table* textures = top.table("textures")) {
-    read_texture_settings(*textures, "[textures]", display_path, diagnostics, sheet.textures);
-  }
+  const bool contract_whole = diagnostics.size() == errors_before_contract;
 
   Tolerance defaults;
   if (const toml::table* tol = top.table("tolerance")) {
@@ -346,7 +833,13 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
     for (const auto& [key, node] : *scenes) {
       const std::string id(key.str());
       if (const toml::table* t = node.as_table()) {
-        sheet.scenes.push_back(read_scene(id, *t, dir, display_path, diagnostics));
+        sheet.scenes.push_back(
+            read_scene(id, *t, sheet.contract, dir, display_path, diagnostics));
+        // Against a contract that did not read whole, every scene would
+        // repeat its errors.
+        if (contract_whole) {
+          check_scene_values(sheet.scenes.back(), sheet.contract, display_path, diagnostics);
+        }
       } else {
         diagnostics.error(display_path, line_of(node), "scene '" + id + "' must be a table");
       }
@@ -427,28 +920,32 @@ Result<SheetSpec> load(const fs::path& path, bool allow_grading) {
 void read_texture_settings(const toml::table& t, const std::string& context,
                            const std::string& file, Diagnostics& diagnostics,
                            TextureSettings& out) {
-  TableReader r(t, context, file, diagnostics);
-  auto bits = [&](const char* key, int& value) {
-    const toml::node* n = r.node(key);
-    if (!n) return;
-    int read = value;
-    r.number(key, read, 8, 16);
-    if (read != 8 && read != 16) {
-      diagnostics.error(file, line_of(*n),
-                        "'" + std::string(key) + "' in " + context + " must be 8 or 16, not " +
-                            std::to_string(read));
-    } else {
-      value = read;
+  std::vector<std::string> samplers;
+  for (const auto& recipe : out.recipes) samplers.push_back(recipe.sampler);
+  for (const auto& [key, node] : t) {
+    const std::string sampler(key.str());
+    TextureRecipe* recipe = nullptr;
+    for (auto& r : out.recipes)
+      if (r.sampler == sampler) recipe = &r;
+    if (!recipe) {
+      std::string message = context + " changes the texture of '" + sampler +
+                            "', but the sheet binds no texture to such a sampler";
+      if (std::string guess = closest_name(sampler, samplers); !guess.empty()) {
+        message += "; did you mean '" + guess + "'?";
+      } else if (!samplers.empty()) {
+        message += " (its samplers are " + join_names(samplers) + ")";
+      }
+      diagnostics.error(file, line_of(node), message);
+      continue;
     }
-  };
-  bits("normal_map_bits", out.normal_map_bits);
-  r.boolean("lean", out.lean);
-  bits("lean_bits", out.lean_bits);
-  r.boolean("lean_srgb", out.lean_srgb);
-  r.boolean("lean_average_normals", out.lean_average_normals);
-  if (out.lean_srgb && out.lean_bits != 8) {
-    diagnostics.error(file, r.line(),
-                      context + ": sRGB textures have 8 bits; set lean_bits = 8 with lean_srgb");
+    const toml::table* changes = node.as_table();
+    if (!changes) {
+      diagnostics.error(file, line_of(node),
+                        "'" + sampler + "' in " + context + " must be a table such as { bits = 8 }");
+      continue;
+    }
+    TableReader r(*changes, "the texture of '" + sampler + "' in " + context, file, diagnostics);
+    *recipe = read_recipe_keys(r, *recipe, file, diagnostics);
   }
 }
 

@@ -190,11 +190,21 @@ class TableReader {
 };
 
 // Reads one [scene.<id>] table; relative asset paths resolve against `dir`.
-SceneSpec read_scene(const std::string& id, const toml::table& t, const std::filesystem::path& dir,
-                     const std::string& file, Diagnostics& diagnostics);
+// Its keys beyond the structural ones (mesh, model, camera ...) are the
+// contract's images and scene values, which check_scene_values checks.
+SceneSpec read_scene(const std::string& id, const toml::table& t, const Contract& contract,
+                     const std::filesystem::path& dir, const std::string& file,
+                     Diagnostics& diagnostics);
 
-// Reads the keys of a [textures] table (of a sheet, or the `textures` of a
-// known mistake) over `out`: keys that are absent keep their value.
+// Checks a scene's values against the contract: every value is taken by a
+// uniform and has its type's size; every scene value without a default is
+// given.
+void check_scene_values(const SceneSpec& scene, const Contract& contract, const std::string& file,
+                        Diagnostics& diagnostics);
+
+// Reads the `textures` table of a known mistake over `out`, the sheet's
+// recipes: `{ uLeanFirst = { bits = 8 } }` changes that sampler's recipe;
+// what is not named keeps the sheet's value.
 void read_texture_settings(const toml::table& t, const std::string& context,
                            const std::string& file, Diagnostics& diagnostics, TextureSettings& out);
 

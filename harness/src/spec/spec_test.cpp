@@ -17,8 +17,8 @@ id = "t"
 version = "1"
 
 [interface]
-attributes = [{ name = "aPosition", type = "vec3", location = 0 }]
-uniforms = [{ name = "uModel", type = "mat4" }]
+attributes = [{ name = "aPosition", type = "vec3", location = 0, semantic = "position" }]
+uniforms = [{ name = "uModel", type = "mat4", source = "model" }, { name = "uKd", type = "vec3", source = "material.kd" }, { name = "uShininess", type = "float", source = "material.shininess" }]
 outputs = [{ name = "fragColor", type = "vec4", location = 0 }]
 
 [tolerance]
@@ -60,8 +60,8 @@ TEST(Spec, ParsesAMinimalSheet) {
   EXPECT_EQ(ball->mesh.segments, 16);
   EXPECT_EQ(ball->width, 256);
   EXPECT_EQ(ball->height, 128);
-  EXPECT_FLOAT_EQ(ball->kd.x, 1.0f);
-  EXPECT_FLOAT_EQ(ball->shininess, 64.0f);
+  EXPECT_FLOAT_EQ(ball->vec3_value("material.kd", {}).x, 1.0f);
+  EXPECT_FLOAT_EQ(ball->vec3_value("material.shininess", {}).x, 64.0f);
   EXPECT_EQ(sheet->interface.attributes[0].location, 0);
 }
 
@@ -84,7 +84,7 @@ TEST(Spec, WrongTypesAndRangesAreReported) {
   auto sheet = parse(text);
   ASSERT_FALSE(sheet.ok());
   EXPECT_TRUE(
-      has_message(sheet.diagnostics(), 16, "'shininess' in scene 'ball' material must be a number"))
+      has_message(sheet.diagnostics(), 16, "'material.shininess' in scene 'ball' must be a number"))
       << sheet.diagnostics().to_string();
   EXPECT_TRUE(has_message(sheet.diagnostics(), 17, "'resolution'"));
 }
@@ -101,9 +101,10 @@ TEST(Spec, NanAndInfinityAreRejected) {
   const Diagnostics& d = sheet.diagnostics();
   EXPECT_TRUE(has_message(d, 12, "'max_error_share' in [tolerance] is nan")) << d.to_string();
   EXPECT_TRUE(has_message(d, 13, "'mask_radius' in [tolerance] is nan")) << d.to_string();
-  EXPECT_TRUE(has_message(d, 17, "'kd' in scene 'ball' material must be an array of 3 finite"))
+  EXPECT_TRUE(has_message(d, 17, "'material.kd' in scene 'ball' must be a number"))
       << d.to_string();
-  EXPECT_TRUE(has_message(d, 17, "'shininess' in scene 'ball' material is")) << d.to_string();
+  EXPECT_TRUE(has_message(d, 17, "'material.shininess' in scene 'ball' must be a number"))
+      << d.to_string();
 }
 
 TEST(Spec, AVectorBeyondTheRangeOfAFloatIsRejected) {
@@ -111,7 +112,7 @@ TEST(Spec, AVectorBeyondTheRangeOfAFloatIsRejected) {
   text.replace(text.find("kd = [1, 0, 0]"), 14, "kd = [1e39, 0, 0]");
   auto sheet = parse(text);
   ASSERT_FALSE(sheet.ok());
-  EXPECT_TRUE(has_message(sheet.diagnostics(), 16, "must be an array of 3 finite numbers"))
+  EXPECT_TRUE(has_message(sheet.diagnostics(), 16, "'material.kd' in scene 'ball' must be a number"))
       << sheet.diagnostics().to_string();
 }
 
@@ -152,6 +153,11 @@ TEST(Spec, SyntaxErrorHasLineAndColumn) {
 TEST(Spec, MissingAssetIsAnError) {
   std::string text = kMinimal;
   text.replace(text.find("resolution"), 0, "albedo_map = { file = \"nope.png\" }\n");
+  auto undeclared = parse(text);
+  ASSERT_FALSE(undeclared.ok());
+  EXPECT_TRUE(has_message(undeclared.diagnostics(), 17, "declared by the sheet as [image.albedo_map]"))
+      << undeclared.diagnostics().to_string();
+  text += "\n[image.albedo_map]\nmissing = [1, 1, 1]\n";
   auto sheet = parse(text);
   ASSERT_FALSE(sheet.ok());
   EXPECT_TRUE(has_message(sheet.diagnostics(), 17, "texture './nope.png' does not exist"))

@@ -1,0 +1,186 @@
+#include "shadergrade/contract.hpp"
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "shadergrade/lean.hpp"
+
+namespace sg {
+
+namespace {
+
+MadeTexture of_chain(std::vector<Image> chain) {
+  MadeTexture out;
+  out.base = std::move(chain.front());
+  out.levels.assign(std::make_move_iterator(chain.begin() + 1),
+                    std::make_move_iterator(chain.end()));
+  return out;
+}
+
+UniformValue value_of(const std::string& type, const std::vector<double>& n) {
+  auto f = [&](std::size_t i) { return static_cast<float>(n[i]); };
+  if (type == "int" || type == "bool") return static_cast<int>(std::lround(n[0]));
+  if (type == "vec2") return glm::vec2(f(0), f(1));
+  if (type == "vec3") return glm::vec3(f(0), f(1), f(2));
+  if (type == "vec4") return glm::vec4(f(0), f(1), f(2), f(3));
+  if (type == "mat3" || type == "mat4") {
+    const int side = type == "mat3" ? 3 : 4;
+    glm::mat4 m(1.0f);
+    for (int c = 0; c < side; ++c)
+      for (int r = 0; r < side; ++r) m[c][r] = f(static_cast<std::size_t>(c * side + r));
+    if (side == 3) return glm::mat3(m);
+    return m;
+  }
+  return f(0);
+}
+
+UniformValue derived_value(const std::string& path, const SceneSpec& scene) {
+  const glm::mat4 model = scene.model.matrix();
+  const glm::mat4 view = view_matrix(scene);
+  const glm::mat4 projection = projection_matrix(scene);
+  if (path == "model") return model;
+  if (path == "view") return view;
+  if (path == "projection") return projection;
+  if (path == "model_view") return view * model;
+  if (path == "view_projection") return projection * view;
+  if (path == "model_view_projection") return projection * view * model;
+  if (path == "inverse_view") return glm::inverse(view);
+  if (path == "normal_matrix") return glm::transpose(glm::inverse(glm::mat3(model)));
+  if (path == "view_normal_matrix") return glm::transpose(glm::inverse(glm::mat3(view * model)));
+  if (path == "camera.position") return scene.camera.eye;
+  if (path == "camera.target") return scene.camera.target;
+  if (path == "camera.direction") return glm::normalize(scene.camera.target - scene.camera.eye);
+  if (path == "viewport") {
+    return glm::vec2(static_cast<float>(scene.width), static_cast<float>(scene.height));
+  }
+  return 0.0f;  // the loader accepts only the sources above
+}
+
+}  // namespace
+
+glm::mat4 view_matrix(const SceneSpec& scene) {
+  return glm::lookAt(scene.camera.eye, scene.camera.target, scene.camera.up);
+}
+
+glm::mat4 projection_matrix(const SceneSpec& scene) {
+  const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+  return glm::perspective(glm::radians(scene.camera.fov_degrees), aspect, scene.camera.near_plane,
+                          scene.camera.far_plane);
+}
+
+std::map<std::string, MadeTexture> make_textures(const TextureSettings& settings,
+                                                 const std::map<std::string, Image>& images) {
+  std::map<std::string, MadeTexture> made;
+  // The two LEAN textures come from one computation; it is kept for the
+  // second of a pair made with the same options.
+  std::map<std::string, LeanTextures> lean_by_options;
+  for (const TextureRecipe& recipe : settings.recipes) {
+    auto image = images.find(recipe.image);
+    if (image == images.end()) continue;
+    const Image& source = image->second;
+    if (recipe.make == "averaged-normals") {
+      made[recipe.sampler] = of_chain(averaged_normal_chain(source, recipe.bits));
+    } else if (recipe.make == "lean-first" || recipe.make == "lean-second") {
+      const std::string key = recipe.image + '/' + std::to_string(recipe.bits) + '/' +
+                              std::to_string(recipe.from_averaged_normals);
+      auto it = lean_by_options.find(key);
+      if (it == lean_by_options.end()) {
+        LeanOptions options;
+        options.bits = recipe.bits;
+        options.average_normals = recipe.from_averaged_normals;
+        it = lean_by_options.emplace(key, make_lean_textures(source, options)).first;
+      }
+      MadeTexture texture =
+          of_chain(recipe.make == "lean-first" ? it->second.first : it->second.second);
+      texture.values["scale"] = it->second.scale;
+      made[recipe.sampler] = std::move(texture);
+    } else {
+      MadeTexture texture;
+      texture.base = source;
+      made[recipe.sampler] = std::move(texture);
+    }
+  }
+  return made;
+}
+
+std::vector<TextureBinding> texture_bindings(const TextureSettings& settings,
+                                             const std::map<std::string, MadeTexture>& made) {
+  std::vector<TextureBinding> bindings;
+  for (const TextureRecipe& recipe : settings.recipes) {
+    auto it = made.find(recipe.sampler);
+    if (it == made.end()) continue;
+    TextureBinding binding;
+    binding.unit = recipe.unit;
+    binding.image = &it->second.base;
+    binding.mipmaps = recipe.mipmaps;
+    binding.repeat = recipe.repeat;
+    binding.bits = recipe.bits;
+    binding.srgb = recipe.srgb;
+    if (recipe.make != "image") binding.levels = &it->second.levels;
+    bindings.push_back(binding);
+  }
+  return bindings;
+}
+
+Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
+                                               const TextureSettings& settings,
+                                               const SceneSpec& scene,
+                                               const std::map<std::string, MadeTexture>& made) {
+  std::vector<Uniform> out;
+  Diagnostics diagnostics;
+  for (const ContractUniform& u : contract.uniforms) {
+    const UniformSource& source = u.source;
+    switch (source.kind) {
+      case UniformSource::Kind::derived:
+        out.push_back({u.name, derived_value(source.path, scene)});
+        break;
+      case UniformSource::Kind::constant:
+        out.push_back({u.name, value_of(u.type, source.numbers)});
+        break;
+      case UniformSource::Kind::scene: {
+        auto it = scene.values.find(source.path);
+        const std::vector<double>* numbers =
+            it != scene.values.end() ? &it->second.numbers
+                                     : (source.has_default ? &source.numbers : nullptr);
+        if (!numbers || numbers->empty()) {
+          diagnostics.error({}, 0,
+                            "scene '" + scene.id + "' gives no '" + source.path +
+                                "' for uniform '" + u.name + "'");
+          break;
+        }
+        out.push_back({u.name, value_of(u.type, *numbers)});
+        break;
+      }
+      case UniformSource::Kind::texture: {
+        const TextureRecipe* recipe = settings.find(u.name);
+        out.push_back({u.name, recipe ? recipe->unit : 0});
+        break;
+      }
+      case UniformSource::Kind::texture_value: {
+        auto texture = made.find(source.texture);
+        float value = 1.0f;
+        if (texture != made.end()) {
+          auto v = texture->second.values.find(source.path);
+          if (v != texture->second.values.end()) value = v->second;
+        }
+        out.push_back({u.name, value});
+        break;
+      }
+    }
+  }
+  if (diagnostics.has_errors()) return diagnostics;
+  return out;
+}
+
+std::vector<VertexStream> vertex_streams(const Contract& contract) {
+  std::vector<VertexStream> streams;
+  for (const ContractAttribute& a : contract.attributes) {
+    VertexSemantic semantic = VertexSemantic::position;
+    if (a.semantic == "normal") semantic = VertexSemantic::normal;
+    if (a.semantic == "uv") semantic = VertexSemantic::uv;
+    streams.push_back({a.location, semantic});
+  }
+  return streams;
+}
+
+}  // namespace sg
