@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -188,6 +190,28 @@ class TableReader {
   std::vector<std::string> known_;
   bool finished_ = false;
 };
+
+// How many numbers a value of this GLSL type holds; 0 for the opaque types.
+std::size_t components_of(const std::string& type);
+
+// A number, a boolean, or an array of up to 16 numbers, each finite as a
+// float, as doubles; nullopt otherwise.
+std::optional<std::vector<double>> numbers_of(const toml::node& node);
+
+// Numbers as the renderer gets them, for canonical texts: floats, "[a,b]".
+std::ostream& write_numbers(std::ostream& s, const std::vector<double>& numbers);
+
+// The contract's parts (contract_reader.cpp): [image.<id>] tables, and the
+// attributes, uniforms (with the samplers' recipes, units in order) and
+// outputs of [interface].
+void read_image_slots(const toml::table& images, Contract& contract, const std::string& file,
+                      Diagnostics& diagnostics);
+void read_attributes(const toml::array& list, Contract& contract, const std::string& file,
+                     Diagnostics& diagnostics);
+void read_uniforms(const toml::array& list, Contract& contract, TextureSettings& textures,
+                   const std::string& file, Diagnostics& diagnostics);
+void read_outputs(const toml::array& list, std::vector<InterfaceVariable>& out,
+                  const std::string& file, Diagnostics& diagnostics);
 
 // Reads one [scene.<id>] table; relative asset paths resolve against `dir`.
 // Its keys beyond the structural ones (mesh, model, camera ...) are the
