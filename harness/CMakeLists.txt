@@ -37,6 +37,7 @@ function(sg_module name)
 endfunction()
 
 sg_module(core DEPS PkgConfig::XXHASH)
+sg_module(protocol DEPS nlohmann_json::nlohmann_json)
 sg_module(submissions DEPS sg_core PkgConfig::ARCHIVE)
 
 # OpenImageIO lives in a plugin that sg_image loads on first use: linked
@@ -81,10 +82,10 @@ sg_module(normalbake DEPS sg_uvspace)
 sg_module(preview DEPS sg_render sg_mesh glm::glm TEST_DEPS sg_texture)
 sg_module(spec DEPS sg_compare sg_glsl glm::glm tomlplusplus::tomlplusplus)
 sg_module(contract DEPS sg_spec sg_lean sg_render glm::glm)
-sg_module(pipeline DEPS sg_contract sg_spec sg_texture sg_lean sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)
+sg_module(pipeline DEPS sg_protocol sg_contract sg_spec sg_texture sg_lean sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)
 sg_module(report DEPS sg_pipeline nlohmann_json::nlohmann_json Threads::Threads)
 sg_module(calibrate DEPS sg_pipeline)
-sg_module(batch DEPS sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
+sg_module(batch DEPS sg_protocol sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(shadergrade_lib INTERFACE)
 target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_batch sg_pipeline sg_lean sg_uvspace sg_normalbake sg_stereo sg_preview)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "shadergrade/protocol.hpp"
 #include "shadergrade/diagnostics.hpp"
 
 namespace sg {
@@ -120,7 +121,7 @@ class CheckServer {
 
 struct TaskGrade {
   std::string task;
-  std::string verdict;  // pass, fail, error, timeout, crash, skipped
+  Verdict verdict = Verdict::error;
   double points = 0;
   double max_points = 0;
   std::vector<std::string> failing_scenes;

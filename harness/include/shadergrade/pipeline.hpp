@@ -17,14 +17,14 @@
 #include "shadergrade/compare.hpp"
 #include "shadergrade/diagnostics.hpp"
 #include "shadergrade/image.hpp"
+#include "shadergrade/protocol.hpp"
 #include "shadergrade/render.hpp"
 #include "shadergrade/spec.hpp"
 
 namespace sg {
 
-// How a task ended. Each has a documented exit code in the README.
-enum class Verdict { pass, fail, error, timeout, crash, skipped };
-const char* verdict_name(Verdict verdict);
+// How a task ended (Verdict, protocol.hpp): each has a documented exit code
+// in the README.
 
 // The known mistake (see MistakeSpec) whose render a failing scene resembles:
 // within the task's tolerance of it, and closer to it than to the reference;

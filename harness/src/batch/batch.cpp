@@ -45,9 +45,7 @@ std::string timeout_message(double task_time_limit) {
 }
 
 bool ran_out_of_memory(const ChildOutcome& o) {
-  return o.output.find("std::bad_alloc") != std::string::npos ||
-         o.output.find("Cannot allocate memory") != std::string::npos ||
-         o.output.find("out of memory") != std::string::npos;
+  return protocol::reports_out_of_memory(o.output);
 }
 
 class Grading {
@@ -149,13 +147,11 @@ class Grading {
         run_check(server, request(student, out, "", static_cast<int>(options_.task_ids.size())));
     grade.seconds += o.seconds;
     grade.max_rss_kb = std::max(grade.max_rss_kb, o.max_rss_kb);
-    if (o.exit_code == 3) {
-      const std::string marker = "timeout-task: ";
-      if (const auto at = o.output.rfind(marker); at != std::string::npos) {
-        const auto end = o.output.find('\n', at);
+    if (o.exit_code == protocol::kExitTimeout) {
+      if (const auto task = protocol::timed_out_task(o.output)) {
         TaskGrade t;
-        t.task = o.output.substr(at + marker.size(), end - at - marker.size());
-        t.verdict = "timeout";
+        t.task = *task;
+        t.verdict = Verdict::timeout;
         t.max_points = max_points(t.task);
         t.message = timeout_message(options_.task_time_limit);
         timed_out.push_back(std::move(t));
@@ -163,7 +159,7 @@ class Grading {
       return false;
     }
     if (!o.started || o.signal != 0 || o.killed_for_time ||
-        (o.exit_code != 0 && o.exit_code != 1)) {
+        (o.exit_code != protocol::kExitPass && o.exit_code != protocol::kExitFail)) {
       return false;
     }
     auto text = read_file(grades_file(out));
@@ -209,10 +205,10 @@ class Grading {
           grade.tasks.push_back(tasks.front());
           continue;
         }
-        t.verdict = "error";
+        t.verdict = Verdict::error;
         t.message = "unreadable result: " + tail(o.output, 3);
       } else {
-        t.verdict = "error";
+        t.verdict = Verdict::error;
         t.message = "exit code " + std::to_string(o.exit_code) + ": " + tail(o.output, 3);
       }
       grade.tasks.push_back(std::move(t));
@@ -249,21 +245,21 @@ std::optional<TaskGrade> abnormal_end(const ChildOutcome& o, const std::string& 
   TaskGrade t;
   t.task = task;
   t.max_points = max_points;
-  if (o.killed_for_time || o.exit_code == 3) {
-    t.verdict = "timeout";
+  if (o.killed_for_time || o.exit_code == protocol::kExitTimeout) {
+    t.verdict = Verdict::timeout;
     t.message = timeout_message(task_time_limit);
   } else if (o.signal == SIGXCPU) {
-    t.verdict = "timeout";
+    t.verdict = Verdict::timeout;
     t.message = "used up the CPU time allowed for this task: does a loop in the shader never end?";
   } else if (o.signal == SIGXFSZ) {
-    t.verdict = "error";
+    t.verdict = Verdict::error;
     t.message = "the grader wrote a file over the size limit on this task: " + tail(o.output, 3);
   } else if (ran_out_of_memory(o)) {
-    t.verdict = "error";
+    t.verdict = Verdict::error;
     t.message = "ran out of memory (limit " + std::to_string(memory_limit >> 20) +
                 " MiB): " + tail(o.output, 3);
   } else if (o.signal != 0) {
-    t.verdict = "crash";
+    t.verdict = Verdict::crash;
     t.message = "the grader " + describe_signal(o.signal) + " on this task: " + tail(o.output, 3);
   } else {
     return std::nullopt;
@@ -354,7 +350,7 @@ BatchResult grade_batch(const BatchOptions& given_options,
         grade.content_hash = "unreadable";
         for (const auto& task : options.task_ids) {
           grade.tasks.push_back(
-              {task, "error", 0, grading.max_points(task), {}, {}, grade.problem});
+              {task, Verdict::error, 0, grading.max_points(task), {}, {}, grade.problem});
         }
       } else {
         grade.content_hash = submission_content_hash(*folder);

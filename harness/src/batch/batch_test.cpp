@@ -147,7 +147,7 @@ TEST(AbnormalEnd, ADyingChildIsACrashNamingItsSignal) {
   ASSERT_EQ(segv.signal, SIGSEGV);
   auto crash = abnormal_end(segv, "phong", 10, 5, 1u << 30);
   ASSERT_TRUE(crash.has_value());
-  EXPECT_EQ(crash->verdict, "crash");
+  EXPECT_EQ(crash->verdict, Verdict::crash);
   EXPECT_EQ(crash->max_points, 10);
   EXPECT_NE(crash->message.find("ended by signal 11 (Segmentation fault)"), std::string::npos)
       << crash->message;
@@ -158,7 +158,7 @@ TEST(AbnormalEnd, ADyingChildIsACrashNamingItsSignal) {
   auto spin = abnormal_end(run_child({"/bin/sh", "-c", "while :; do :; done"}, cpu), "gamma", 10, 5,
                            1u << 30);
   ASSERT_TRUE(spin.has_value());
-  EXPECT_EQ(spin->verdict, "timeout");
+  EXPECT_EQ(spin->verdict, Verdict::timeout);
 
   EXPECT_FALSE(abnormal_end(run_child({"/bin/true"}, {}), "gamma", 10, 5, 0).has_value());
   EXPECT_FALSE(abnormal_end(run_child({"/bin/false"}, {}), "gamma", 10, 5, 0).has_value());
@@ -179,9 +179,9 @@ StudentGrade sample(const std::string& id, double phong) {
   StudentGrade g;
   g.id = id;
   g.content_hash = "h-" + id;
-  g.tasks = {{"gouraud", "pass", 10, 10, {}, {}, ""},
+  g.tasks = {{"gouraud", Verdict::pass, 10, 10, {}, {}, ""},
              {"phong",
-              phong == 10 ? "pass" : "fail",
+              phong == 10 ? Verdict::pass : Verdict::fail,
               phong,
               10,
               {"knot", "sphere-scaled"},
@@ -308,7 +308,7 @@ namespace {
 TEST(GradeDiff, ListsWhoChangedAndWhy) {
   StudentGrade adam = sample("adam", 2.5), zoe = sample("zoe", 10);
   StudentGrade adam_after = adam;
-  adam_after.tasks[1] = {"phong", "pass", 10, 10, {}, {}, ""};
+  adam_after.tasks[1] = {"phong", Verdict::pass, 10, 10, {}, {}, ""};
   StudentGrade new_one = sample("mia", 10);
   const std::string diff = grade_diff({adam, zoe}, {adam_after, zoe, new_one});
   EXPECT_NE(diff.find("2 students changed"), std::string::npos) << diff;

@@ -22,7 +22,7 @@ nlohmann::json to_json(const StudentGrade& grade) {
   nlohmann::json tasks = nlohmann::json::array();
   for (const auto& t : grade.tasks) {
     tasks.push_back({{"task", t.task},
-                     {"verdict", t.verdict},
+                     {"verdict", verdict_name(t.verdict)},
                      {"points", t.points},
                      {"max_points", t.max_points},
                      {"failing_scenes", t.failing_scenes},
@@ -50,7 +50,8 @@ StudentGrade student_grade_from_json(const nlohmann::json& j) {
     for (const auto& t : j["tasks"]) {
       TaskGrade task;
       task.task = t.value("task", std::string());
-      task.verdict = t.value("verdict", std::string());
+      task.verdict =
+          verdict_from_name(t.value("verdict", std::string())).value_or(Verdict::error);
       task.points = t.value("points", 0.0);
       task.max_points = t.value("max_points", 0.0);
       task.failing_scenes = t.value("failing_scenes", std::vector<std::string>());
@@ -64,28 +65,25 @@ StudentGrade student_grade_from_json(const nlohmann::json& j) {
 
 std::vector<TaskGrade> task_grades_from_check(const nlohmann::json& check) {
   std::vector<TaskGrade> out;
-  if (!check.contains("tasks") || !check["tasks"].is_array()) return out;
-  for (const auto& t : check["tasks"]) {
+  const auto grades = protocol::grades_from_json(check);
+  if (!grades) return out;
+  for (const protocol::GradedTask& t : grades->tasks) {
     TaskGrade task;
-    task.task = t.value("id", std::string());
-    task.verdict = t.value("verdict", std::string("error"));
-    task.points = t.value("points", 0.0);
-    task.max_points = t.value("max_points", 0.0);
+    task.task = t.id;
+    task.verdict = t.verdict;
+    task.points = t.points;
+    task.max_points = t.max_points;
     std::set<std::string> mistakes;
-    for (const auto& s : t.value("scenes", nlohmann::json::array())) {
-      if (s.value("rendered", false) && !s.value("passed", false)) {
-        task.failing_scenes.push_back(s.value("id", std::string()));
-      }
-      if (s.contains("mistake") && mistakes.insert(s["mistake"].get<std::string>()).second) {
-        task.mistakes.push_back(s["mistake"].get<std::string>());
+    for (const protocol::GradedScene& s : t.scenes) {
+      if (s.rendered && !s.passed) task.failing_scenes.push_back(s.id);
+      if (!s.mistake.empty() && mistakes.insert(s.mistake).second) {
+        task.mistakes.push_back(s.mistake);
       }
     }
-    std::string message;
-    for (const auto& m : t.value("messages", nlohmann::json::array())) {
-      if (!message.empty()) message += "\n";
-      message += m.get<std::string>();
+    for (const std::string& m : t.messages) {
+      if (!task.message.empty()) task.message += "\n";
+      task.message += m;
     }
-    task.message = message;
     out.push_back(std::move(task));
   }
   return out;
@@ -198,7 +196,7 @@ std::string task_details_csv(const std::vector<StudentGrade>& grades) {
       out += csv_field(g->id) + ",,error,0,0,,," + csv_field(g->problem) + "\n";
     }
     for (const auto& t : g->tasks) {
-      out += csv_field(g->id) + "," + csv_field(t.task) + "," + t.verdict + "," + number(t.points) +
+      out += csv_field(g->id) + "," + csv_field(t.task) + "," + verdict_name(t.verdict) + "," + number(t.points) +
              "," + number(t.max_points) + "," + csv_field(join(t.failing_scenes, " ")) + "," +
              csv_field(join(t.mistakes, " ")) + "," + csv_field(t.message) + "\n";
     }
@@ -250,8 +248,8 @@ std::string grade_diff(const std::vector<StudentGrade>& before,
       for (const auto& ot : old.tasks)
         if (ot.task == t.task) o = &ot;
       if (o && o->points == t.points && o->verdict == t.verdict) continue;
-      why += "  " + t.task + ": " + (o ? o->verdict + " " + points(o->points) : "absent") + " -> " +
-             t.verdict + " " + points(t.points);
+      why += "  " + t.task + ": " + (o ? verdict_name(o->verdict) + std::string(" ") + points(o->points) : "absent") + " -> " +
+             verdict_name(t.verdict) + " " + points(t.points);
       if (o) {
         std::vector<std::string> now_failing, now_passing;
         for (const auto& s : t.failing_scenes)

@@ -84,7 +84,7 @@ std::string summary_html(const std::vector<StudentGrade>& grades,
     for (const auto& g : grades) {
       for (const auto& t : g.tasks) {
         if (t.task != id) continue;
-        ++verdicts[t.verdict];
+        ++verdicts[verdict_name(t.verdict)];
         for (const auto& s : t.failing_scenes) ++scenes[s];
         for (const auto& m : t.mistakes) ++mistakes[id + "/" + m];
       }
@@ -131,7 +131,10 @@ std::string summary_html(const std::vector<StudentGrade>& grades,
   });
   for (std::size_t i = 0; i < slow.size() && i < 10; ++i) {
     std::string verdicts;
-    for (const auto& t : slow[i]->tasks) verdicts += (verdicts.empty() ? "" : " ") + t.verdict;
+    for (const auto& t : slow[i]->tasks) {
+      if (!verdicts.empty()) verdicts += ' ';
+      verdicts += verdict_name(t.verdict);
+    }
     out += "<tr><td>" + escape(slow[i]->id) + "</td><td class=num>" +
            fixed("%.1f", slow[i]->seconds) + "</td><td>" + escape(verdicts) + "</td></tr>\n";
   }

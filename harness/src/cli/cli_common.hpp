@@ -23,10 +23,10 @@ namespace sg::cli {
 // setup error (bad spec, no renderer, a reference that cannot be had), 3 a
 // compile or render ran past the time limit and the run was stopped (a
 // batch marks that task `timeout`).
-constexpr int kExitPass = 0;
-constexpr int kExitFail = 1;
-constexpr int kExitSetup = 2;
-constexpr int kExitTimeout = 3;
+constexpr int kExitPass = protocol::kExitPass;
+constexpr int kExitFail = protocol::kExitFail;
+constexpr int kExitSetup = protocol::kExitSetup;
+constexpr int kExitTimeout = protocol::kExitTimeout;
 
 void print_diagnostics(const Diagnostics& diagnostics);
 
@@ -117,7 +117,7 @@ class Watchdog {
                    "The tasks after it were not graded; check them alone with --task ID. "
                    "--time-limit sets the limit.\n");
       // For a batch, which task ran out of time, in a line of its own.
-      if (!now.task.empty()) std::fprintf(stderr, "timeout-task: %s\n", now.task.c_str());
+      if (!now.task.empty()) std::fputs(protocol::timeout_task_line(now.task).c_str(), stderr);
       std::fflush(stderr);
       std::_Exit(kExitTimeout);
     }

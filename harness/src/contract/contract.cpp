@@ -1,6 +1,8 @@
 #include "shadergrade/contract.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <utility>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "shadergrade/lean.hpp"

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "shadergrade/lean.hpp"

@@ -145,24 +145,6 @@ double mean_absolute_difference(const Image& a, const Image& b) {
 
 }  // namespace
 
-const char* verdict_name(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::pass:
-      return "pass";
-    case Verdict::fail:
-      return "fail";
-    case Verdict::error:
-      return "error";
-    case Verdict::timeout:
-      return "timeout";
-    case Verdict::crash:
-      return "crash";
-    case Verdict::skipped:
-      return "skipped";
-  }
-  return "error";
-}
-
 double task_points(double max_points, int scenes_passed, int scenes_total) {
   if (scenes_total <= 0) return 0.0;
   return max_points * scenes_passed / scenes_total;

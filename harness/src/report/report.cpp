@@ -496,36 +496,37 @@ std::string backend_label(const BackendInfo& info) {
 }
 
 nlohmann::json check_result_json(const CheckResult& result) {
-  nlohmann::json tasks = nlohmann::json::array();
+  protocol::GradesFile grades;
   for (const auto& task : result.tasks) {
-    nlohmann::json messages = nlohmann::json::array();
-    for (const auto& d : task.diagnostics) messages.push_back(d.to_string());
-    nlohmann::json scenes = nlohmann::json::array();
+    protocol::GradedTask t;
+    t.id = task.task_id;
+    t.verdict = task.verdict;
+    t.points = task.points;
+    t.max_points = task.max_points;
+    for (const auto& d : task.diagnostics) t.messages.push_back(d.to_string());
     for (const auto& scene : task.scenes) {
-      nlohmann::json s = {{"id", scene.scene_id},
-                          {"hidden", scene.hidden},
-                          {"rendered", scene.rendered},
-                          {"passed", scene.passed}};
+      protocol::GradedScene s;
+      s.id = scene.scene_id;
+      s.hidden = scene.hidden;
+      s.rendered = scene.rendered;
+      s.passed = scene.passed;
       if (scene.rendered) {
-        s["differing_share"] = scene.comparison.differing_share;
-        s["mean_error"] = scene.comparison.stats.mean;
+        s.differing_share = scene.comparison.differing_share;
+        s.mean_error = scene.comparison.stats.mean;
       }
-      if (scene.mistake) s["mistake"] = scene.mistake->id;
-      scenes.push_back(std::move(s));
+      if (scene.mistake) s.mistake = scene.mistake->id;
+      t.scenes.push_back(std::move(s));
     }
-    tasks.push_back({{"id", task.task_id},
-                     {"verdict", verdict_name(task.verdict)},
-                     {"points", task.points},
-                     {"max_points", task.max_points},
-                     {"messages", messages},
-                     {"scenes", scenes}});
+    grades.tasks.push_back(std::move(t));
   }
-  nlohmann::json messages = nlohmann::json::array();
-  for (const auto& d : result.diagnostics) messages.push_back(d.to_string());
-  return {{"sheet", result.sheet_id},    {"sheet_version", result.sheet_version},
-          {"renderer", result.renderer}, {"backend", backend_json(result.backend)},
-          {"score", result.score()},     {"max_score", result.max_score()},
-          {"messages", messages},        {"tasks", tasks}};
+  for (const auto& d : result.diagnostics) grades.messages.push_back(d.to_string());
+  grades.sheet = result.sheet_id;
+  grades.sheet_version = result.sheet_version;
+  grades.renderer = result.renderer;
+  grades.backend = backend_json(result.backend);
+  grades.score = result.score();
+  grades.max_score = result.max_score();
+  return protocol::to_json(grades);
 }
 
 }  // namespace sg

@@ -3,6 +3,7 @@
 // change of the textures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
