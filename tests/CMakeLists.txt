@@ -27,7 +27,20 @@ endif()
 # prints its summary, so an eroding margin shows before it fails.
 set(SG_REQUIRED_MARGIN 2)
 
-foreach(sheet sheet1 sheet2)
+# Every sheet under exercises/ with its grading file: adding a sheet adds
+# its calibration tests.
+file(GLOB SG_SHEET_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/exercises/*/sheet.toml)
+set(SG_SHEETS)
+foreach(spec ${SG_SHEET_SPECS})
+  get_filename_component(dir ${spec} DIRECTORY)
+  get_filename_component(sheet ${dir} NAME)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/grading/${sheet}.toml)
+    list(APPEND SG_SHEETS ${sheet})
+  endif()
+endforeach()
+list(SORT SG_SHEETS)
+
+foreach(sheet ${SG_SHEETS})
   # Sheet 1's tests keep their names; each further sheet's carry its id.
   if(sheet STREQUAL sheet1)
     set(prefix calibration)

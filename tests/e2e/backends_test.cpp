@@ -12,7 +12,7 @@
 #include "shadergrade/compare.hpp"
 
 namespace sg {
-void PrintTo(const AlternativeSpec& alternative, std::ostream* out);  // alternatives_test.cpp
+void PrintTo(const AlternativeSpec& alternative, std::ostream* out);  // e2e_support.cpp
 }  // namespace sg
 
 namespace sg::e2e {

@@ -8,6 +8,13 @@
 #include <map>
 #include <random>
 
+namespace sg {
+// Names a catalogue entry in test listings instead of dumping its bytes.
+void PrintTo(const AlternativeSpec& alternative, std::ostream* out) {
+  *out << alternative.task << "/" << alternative.id;
+}
+}  // namespace sg
+
 namespace sg::e2e {
 
 namespace fs = std::filesystem;

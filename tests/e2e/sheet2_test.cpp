@@ -1,23 +1,15 @@
-// Sheet 2 (LEAN mapping and Toksvig) end to end: the reference solutions,
-// the baked images, the correct alternatives, the known mistakes (in the
-// shaders and in the making of the textures), the templates, and what the
-// scenes are for.
+// Sheet 2 (LEAN mapping and Toksvig): what its catalogues promise and what
+// its scenes are for. What every sheet must hold (the references, baked
+// images, alternatives, known mistakes and templates) is the conformance
+// suite's, conformance_test.cpp.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <map>
 
 #include "e2e_support.hpp"
 
 namespace sg::e2e {
 namespace {
-
-std::string case_name(const std::string& task, const std::string& id) {
-  std::string name = task + "_" + id;
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return name;
-}
 
 std::string summary(const TaskResult& result) {
   std::string out;
@@ -28,44 +20,6 @@ std::string summary(const TaskResult& result) {
   }
   return out;
 }
-
-class Sheet2Reference : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(Sheet2Reference, PassesEveryPublicAndHiddenSceneExactly) {
-  Grader& grader = grading2_grader();
-  const TaskSpec* task = grader.sheet().find_task(GetParam());
-  ASSERT_NE(task, nullptr);
-  TaskResult result = grader.run_task(*task, reference2_dir());
-  EXPECT_TRUE(result.diagnostics.empty()) << result.diagnostics.to_string();
-  EXPECT_EQ(result.verdict, Verdict::pass);
-  EXPECT_DOUBLE_EQ(result.points, task->points);
-  int hidden = 0;
-  for (const auto& scene : result.scenes) {
-    hidden += scene.hidden ? 1 : 0;
-    EXPECT_EQ(scene.comparison.differing_pixels, 0) << scene.scene_id;
-  }
-  EXPECT_GE(hidden, 3);
-}
-
-// The baked images a student's kit grades against are what the reference
-// draws now: a change to a scene, an asset or the texture code that forgot
-// `shadergrade bake` fails here.
-TEST_P(Sheet2Reference, MatchesItsBakedImages) {
-  auto grader = make_grader(sheet2_dir(), [](SheetSpec&, GraderOptions& options) {
-    options.prefer_baked = true;
-    options.cache_dir.clear();
-  });
-  const TaskSpec* task = grader->sheet().find_task(GetParam());
-  ASSERT_NE(task, nullptr);
-  TaskResult result = grader->run_task(*task, reference2_dir());
-  EXPECT_TRUE(result.diagnostics.empty()) << result.diagnostics.to_string();
-  for (const auto& scene : result.scenes) {
-    EXPECT_EQ(scene.reference_origin, "baked") << scene.scene_id;
-    EXPECT_TRUE(scene.passed) << scene.scene_id << "\n" << summary(result);
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Sheet2, Sheet2Reference, ::testing::Values("lean", "toksvig"));
 
 TEST(Sheet2ReferenceRenders, ShowAHighlightOnEveryScene) {
   // A scene whose highlight misses the frame would let most mistakes pass:
@@ -91,66 +45,11 @@ std::vector<AlternativeSpec> alternatives() {
   return loaded ? loaded.value() : std::vector<AlternativeSpec>{};
 }
 
-class Sheet2Alternative : public ::testing::TestWithParam<AlternativeSpec> {};
-
-TEST_P(Sheet2Alternative, PassesEveryPublicAndHiddenScene) {
-  const AlternativeSpec& alternative = GetParam();
-  Grader& grader = grading2_grader();
-  const TaskSpec* task = grader.sheet().find_task(alternative.task);
-  ASSERT_NE(task, nullptr) << alternative.task;
-  TaskResult result = grader.run_task(*task, alternative.dir);
-  ASSERT_FALSE(result.diagnostics.has_errors()) << result.diagnostics.to_string();
-  for (const auto& scene : result.scenes) {
-    EXPECT_TRUE(scene.passed) << alternative.id << " fails " << scene.scene_id << "\n"
-                              << summary(result);
-  }
-  EXPECT_EQ(result.points, task->points);
-}
-
-INSTANTIATE_TEST_SUITE_P(Sheet2, Sheet2Alternative, ::testing::ValuesIn(alternatives()),
-                         [](const ::testing::TestParamInfo<AlternativeSpec>& info) {
-                           return case_name(info.param.task, info.param.id);
-                         });
-
 std::vector<MistakeSpec> mistakes() {
   const SheetSpec& sheet = sheet2_grader().sheet();
   auto loaded = load_mistakes(sheet.mistakes_file, sheet.textures);
   return loaded ? loaded.value() : std::vector<MistakeSpec>{};
 }
-
-class Sheet2Mistake : public ::testing::TestWithParam<MistakeSpec> {};
-
-TEST_P(Sheet2Mistake, FailsAPublicSceneAndIsNamed) {
-  const MistakeSpec& mistake = GetParam();
-  // A mistake in the textures is the reference's shaders drawn with the
-  // mistaken textures, graded against the references baked with the right
-  // ones (as a tutor's own wrongly made assets would be).
-  std::unique_ptr<Grader> own;
-  if (mistake.textures) {
-    own = make_grader(sheet2_dir(), [&](SheetSpec& sheet, GraderOptions& options) {
-      sheet.textures = *mistake.textures;
-      options.prefer_baked = true;
-    });
-  }
-  Grader& grader = own ? *own : sheet2_grader();
-  const TaskSpec* task = grader.sheet().find_task(mistake.task);
-  ASSERT_NE(task, nullptr) << mistake.task;
-  TaskResult result = grader.run_task(*task, mistake.dir);
-  ASSERT_FALSE(result.diagnostics.has_errors()) << result.diagnostics.to_string();
-  int failed = 0, named = 0;
-  for (const auto& scene : result.scenes) {
-    if (!scene.passed) ++failed;
-    if (scene.mistake && scene.mistake->id == mistake.id) ++named;
-  }
-  EXPECT_GE(failed, 1) << mistake.id << " passes every scene:\n" << summary(result);
-  EXPECT_LT(result.points, task->points);
-  EXPECT_GE(named, 1) << "the diagnosis never names " << mistake.id << ":\n" << summary(result);
-}
-
-INSTANTIATE_TEST_SUITE_P(Sheet2, Sheet2Mistake, ::testing::ValuesIn(mistakes()),
-                         [](const ::testing::TestParamInfo<MistakeSpec>& info) {
-                           return case_name(info.param.task, info.param.id);
-                         });
 
 TEST(Sheet2Catalogues, HoldWhatTheSheetPromises) {
   std::map<std::string, int> per_task, in_textures;
@@ -166,19 +65,6 @@ TEST(Sheet2Catalogues, HoldWhatTheSheetPromises) {
   for (const auto& a : alternatives()) ++correct[a.task];
   EXPECT_GE(correct["lean"], 2);
   EXPECT_GE(correct["toksvig"], 2);
-}
-
-TEST(Sheet2Templates, FailEverySceneAndAreNotTakenForAMistake) {
-  CheckResult result = sheet2_grader().check(source_dir() / "student/sheet2");
-  ASSERT_EQ(result.tasks.size(), 2u);
-  for (const auto& task : result.tasks) {
-    EXPECT_TRUE(task.diagnostics.empty()) << task.diagnostics.to_string();
-    for (const auto& scene : task.scenes) {
-      EXPECT_FALSE(scene.passed) << task.task_id << "/" << scene.scene_id;
-      EXPECT_FALSE(scene.mistake.has_value())
-          << task.task_id << "/" << scene.scene_id << " named " << scene.mistake->id;
-    }
-  }
 }
 
 // What the scenes are for: close up, where each texel covers several pixels,
