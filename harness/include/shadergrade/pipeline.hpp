@@ -141,6 +141,10 @@ class Grader {
   const SheetSpec& sheet() const { return sheet_; }
   const PhaseTimes& times() const { return times_; }
 
+  // Renders with `backend` instead of creating one from the options (a fake
+  // one in tests). Call before the first render.
+  void use_backend(std::unique_ptr<Backend> backend);
+
   // A task whose verdict is already known: a hang or a crash of an earlier
   // process on it (see relaunch.hpp), so it is not run again.
   struct Settled {

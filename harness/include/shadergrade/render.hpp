@@ -134,6 +134,19 @@ const std::vector<std::string>& backend_names();
 // cannot create a core profile context (with "auto", saying why for both).
 Result<std::unique_ptr<Backend>> create_backend(const BackendOptions& options = {});
 
+// What a fake backend was asked to do.
+struct FakeBackendCounts {
+  int programs_built = 0;
+  int programs_released = 0;
+  int draws = 0;
+};
+
+// A backend without GL, for tests of the grader, its caches and the
+// diagnosis: its image depends only on the program's sources, the uniforms
+// and the textures, so the same shaders on the same scene draw the same
+// image and others draw others. It counts its calls into `counts`.
+std::unique_ptr<Backend> make_fake_backend(std::shared_ptr<FakeBackendCounts> counts = nullptr);
+
 // A headless OSMesa or EGL core-profile context, whatever options.backend says.
 Result<std::unique_ptr<Backend>> create_osmesa_backend(const BackendOptions& options = {});
 Result<std::unique_ptr<Backend>> create_egl_backend(const BackendOptions& options = {});

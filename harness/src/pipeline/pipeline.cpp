@@ -275,6 +275,11 @@ Grader::~Grader() {
   }
 }
 
+void Grader::use_backend(std::unique_ptr<Backend> backend) {
+  backend_ = std::move(backend);
+  backend_tried_ = true;
+}
+
 Result<Backend*> Grader::backend() {
   if (!backend_tried_) {
     backend_tried_ = true;

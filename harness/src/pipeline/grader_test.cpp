@@ -1,0 +1,215 @@
+// The Grader above a fake backend (render.hpp): grading, the render cache,
+// baked images standing in for absent reference shaders, and views the sheet
+// does not hold, all without a GL driver.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "shadergrade/files.hpp"
+#include "shadergrade/image.hpp"
+#include "shadergrade/pipeline.hpp"
+#include "shadergrade/render.hpp"
+
+namespace sg {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kSheet = R"([sheet]
+id = "fake"
+version = "1"
+reference = "reference"
+student = "student"
+baked_images = "images"
+
+[interface]
+attributes = [{ name = "aPos", type = "vec3", location = 0, semantic = "position" }]
+outputs = [{ name = "outColor", type = "vec4", location = 0 }]
+uniforms = [
+  { name = "uMVP",  type = "mat4", source = "model_view_projection" },
+  { name = "uTint", type = "vec3", source = "tint" },
+]
+
+[scene.a]
+mesh = { kind = "cube" }
+tint = [0.2, 0.3, 0.4]
+resolution = [32, 32]
+
+[scene.b]
+mesh = { kind = "sphere", segments = 8, rings = 4 }
+tint = [0.6, 0.1, 0.15]
+resolution = [32, 32]
+
+[[task]]
+id = "t"
+vertex = "t.vert"
+fragment = "t.frag"
+scenes = ["a", "b"]
+)";
+
+const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+uniform mat4 uMVP;
+void main() { gl_Position = uMVP * vec4(aPos, 1.0); }
+)";
+
+std::string fragment(const std::string& colour) {
+  return "#version 330 core\nuniform vec3 uTint;\nout vec4 outColor;\nvoid main() { outColor = " +
+         colour + "; }\n";
+}
+
+// A sheet in a folder of its own, with its reference and one other shader.
+class FakeGrader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sg-grader-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    write(dir_ / "sheet.toml", kSheet);
+    write(dir_ / "reference/t.vert", kVertex);
+    write(dir_ / "reference/t.frag", fragment("vec4(uTint, 1.0)"));
+    write(dir_ / "student/t.vert", kVertex);
+    write(dir_ / "student/t.frag", fragment("vec4(uTint.bgr, 1.0)"));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static void write(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+  }
+
+  SheetSpec sheet() const {
+    auto loaded = load_sheet(dir_);
+    EXPECT_TRUE(loaded.ok()) << loaded.diagnostics().to_string();
+    return loaded.value();
+  }
+
+  // A grader on the fake backend, its calls counted in `counts`.
+  std::unique_ptr<Grader> grader(std::shared_ptr<FakeBackendCounts> counts, bool cache = false,
+                                 SheetSpec spec = {}) {
+    GraderOptions options;
+    if (cache) options.cache_dir = dir_ / "cache";
+    auto g = std::make_unique<Grader>(spec.id.empty() ? sheet() : std::move(spec), options);
+    g->use_backend(make_fake_backend(std::move(counts)));
+    return g;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(FakeGrader, TheReferencePassesAndAnotherShaderFails) {
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts);
+  const TaskSpec& task = g->sheet().tasks[0];
+  TaskResult own = g->run_task(task, dir_ / "reference");
+  EXPECT_EQ(own.verdict, Verdict::pass) << own.diagnostics.to_string();
+  EXPECT_EQ(own.points, task.points);
+  ASSERT_EQ(own.scenes.size(), 2u);
+  EXPECT_EQ(own.scenes[0].reference_origin, "rendered");
+  // Each scene drawn for the reference and for the student; the reference's
+  // program built once for both scenes.
+  EXPECT_EQ(counts->draws, 4);
+
+  TaskResult other = g->run_task(task, dir_ / "student");
+  EXPECT_EQ(other.verdict, Verdict::fail);
+  EXPECT_EQ(other.points, 0.0);
+  // The references are kept in memory: only the student's scenes are drawn.
+  EXPECT_EQ(counts->draws, 6);
+  EXPECT_EQ(other.scenes[0].reference_origin, "rendered");
+}
+
+TEST_F(FakeGrader, ScenesDrawWhatTheirUniformsSay) {
+  auto g = grader(std::make_shared<FakeBackendCounts>());
+  const TaskSpec& task = g->sheet().tasks[0];
+  auto a = g->reference(task, *g->sheet().find_scene("a"));
+  auto b = g->reference(task, *g->sheet().find_scene("b"));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_NE(a->image->pixels, b->image->pixels);
+}
+
+TEST_F(FakeGrader, ASecondGraderTakesTheReferencesFromTheCache) {
+  auto first = std::make_shared<FakeBackendCounts>();
+  (void)grader(first, /*cache=*/true)->run_task(sheet().tasks[0], dir_ / "student");
+  EXPECT_EQ(first->draws, 4);
+
+  auto second = std::make_shared<FakeBackendCounts>();
+  auto g = grader(second, /*cache=*/true);
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "student");
+  EXPECT_EQ(result.scenes[0].reference_origin, "cached");
+  EXPECT_EQ(second->draws, 2);  // the student's scenes only
+
+  // A changed scene is another key: its reference is drawn again.
+  SheetSpec changed = sheet();
+  changed.scenes[0].values["tint"].numbers = {0.9, 0.9, 0.9};
+  auto third = std::make_shared<FakeBackendCounts>();
+  auto h = grader(third, /*cache=*/true, changed);
+  TaskResult again = h->run_task(h->sheet().tasks[0], dir_ / "student");
+  EXPECT_EQ(again.scenes[0].reference_origin, "rendered");
+  EXPECT_EQ(again.scenes[1].reference_origin, "cached");
+}
+
+TEST_F(FakeGrader, BakedImagesStandInForAbsentReferenceShaders) {
+  // Bake: the references' images where a kit keeps them.
+  {
+    auto g = grader(std::make_shared<FakeBackendCounts>());
+    const TaskSpec& task = g->sheet().tasks[0];
+    for (const auto& scene : g->sheet().scenes) {
+      auto image = g->reference(task, scene);
+      ASSERT_TRUE(image.ok());
+      const fs::path path = baked_image_path(g->sheet(), task.id, scene.id);
+      fs::create_directories(path.parent_path());
+      ASSERT_FALSE(write_image(*image->image, path).has_errors());
+    }
+  }
+  fs::remove_all(dir_ / "reference");
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts);
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "student");
+  ASSERT_EQ(result.scenes.size(), 2u);
+  for (const auto& scene : result.scenes) EXPECT_EQ(scene.reference_origin, "baked");
+  EXPECT_EQ(result.verdict, Verdict::fail);
+  EXPECT_EQ(counts->draws, 2);  // the student's only
+
+  // A view the sheet does not hold has no baked image: a baked one of the
+  // sheet's own camera must not stand in for it.
+  SceneSpec moved = g->sheet().scenes[0];
+  moved.camera.eye = {2, 2, 2};
+  auto reference = g->reference(g->sheet().tasks[0], moved);
+  ASSERT_FALSE(reference.ok());
+  EXPECT_NE(reference.diagnostics().to_string().find("for this view of scene 'a'"),
+            std::string::npos)
+      << reference.diagnostics().to_string();
+}
+
+TEST_F(FakeGrader, AViewTheSheetDoesNotHoldIsDrawnAfreshAndNeverCached) {
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts, /*cache=*/true);
+  const TaskSpec& task = g->sheet().tasks[0];
+  SceneSpec moved = g->sheet().scenes[0];
+  auto files_in_cache = [&] {
+    std::error_code ec;
+    int n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir_ / "cache", ec))
+      n += e.is_regular_file() ? 1 : 0;
+    return n;
+  };
+  for (int i = 0; i < 5; ++i) {
+    moved.camera.eye.x += 0.1f;
+    auto image = g->reference(task, moved);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    EXPECT_EQ(image->origin, "rendered");
+  }
+  EXPECT_EQ(counts->draws, 5);
+  EXPECT_EQ(files_in_cache(), 0);
+  // The sheet's own scene is drawn once and kept.
+  (void)g->reference(task, g->sheet().scenes[0]);
+  (void)g->reference(task, g->sheet().scenes[0]);
+  EXPECT_EQ(counts->draws, 6);
+  EXPECT_EQ(files_in_cache(), 1);
+}
+
+}  // namespace
+}  // namespace sg
