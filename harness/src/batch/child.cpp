@@ -3,6 +3,7 @@
 // itself up: every allocation (the argv array) happens before the fork, so
 // forking from a threaded program is safe for run_child.
 #include <fcntl.h>
+#include <malloc.h>
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
@@ -104,19 +105,33 @@ void enter_child(const ChildLimits& limits, const ChildSetup& setup, int write_f
   dup2(write_fd, STDERR_FILENO);
 }
 
+// Under an address-space limit, glibc's malloc arenas count in full: each
+// thread that allocates may reserve one of 64 MiB, most of it never used, so
+// a renderer with a thread per core reaches a limit of 1 GiB on address
+// space alone, and which allocation fails first depends on the machine. Two
+// arenas keep the limit a limit on the memory the child uses.
+constexpr const char* kArenaLimit = "MALLOC_ARENA_MAX=2";
+
 ChildSetup prepare_child(const ChildLimits& limits, bool for_exec) {
   ChildSetup setup;
-  if (!limits.isolate) return setup;
-  const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/shadergrade-child-XXXXXX";
-  if (mkdtemp(pattern.data()) != nullptr) setup.work_dir = pattern;
-  setup.uid_map = std::to_string(getuid()) + " " + std::to_string(getuid()) + " 1";
-  setup.gid_map = std::to_string(getgid()) + " " + std::to_string(getgid()) + " 1";
+  const bool limit_arenas = limits.memory_bytes > 0 && std::getenv("MALLOC_ARENA_MAX") == nullptr;
+  if (!limits.isolate && !(for_exec && limit_arenas)) return setup;
+  if (limits.isolate) {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/shadergrade-child-XXXXXX";
+    if (mkdtemp(pattern.data()) != nullptr) setup.work_dir = pattern;
+    setup.uid_map = std::to_string(getuid()) + " " + std::to_string(getuid()) + " 1";
+    setup.gid_map = std::to_string(getgid()) + " " + std::to_string(getgid()) + " 1";
+  }
   if (for_exec) {
     for (char** e = environ; *e != nullptr; ++e) {
       if (std::strncmp(*e, "TMPDIR=", 7) != 0) setup.environment.emplace_back(*e);
     }
+    if (const char* tmp = std::getenv("TMPDIR"); tmp != nullptr && setup.work_dir.empty()) {
+      setup.environment.push_back(std::string("TMPDIR=") + tmp);
+    }
     if (!setup.work_dir.empty()) setup.environment.push_back("TMPDIR=" + setup.work_dir);
+    if (limit_arenas) setup.environment.emplace_back(kArenaLimit);
     for (auto& e : setup.environment) setup.envp.push_back(e.data());
     setup.envp.push_back(nullptr);
   }
@@ -235,6 +250,10 @@ ChildOutcome run_forked(const std::function<int()>& body, const ChildLimits& lim
   return run_in_child(limits, false, [&](const ChildSetup& setup) {
     // The caller is single-threaded (see the header), so the child may.
     if (!setup.work_dir.empty()) setenv("TMPDIR", setup.work_dir.c_str(), 1);
+    // The arenas of threads the child starts (see kArenaLimit).
+    if (limits.memory_bytes > 0 && std::getenv("MALLOC_ARENA_MAX") == nullptr) {
+      mallopt(M_ARENA_MAX, 2);
+    }
     int code = 70;  // EX_SOFTWARE: the body threw
     try {
       code = body();
