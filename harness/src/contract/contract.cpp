@@ -36,10 +36,18 @@ UniformValue value_of(const std::string& type, const std::vector<double>& n) {
   return f(0);
 }
 
-UniformValue derived_value(const std::string& path, const SceneSpec& scene) {
-  const glm::mat4 model = scene.model.matrix();
-  const glm::mat4 view = view_matrix(scene);
-  const glm::mat4 projection = projection_matrix(scene);
+// The scene's matrices, made once for all the uniforms of a draw.
+struct SceneMatrices {
+  glm::mat4 model, view, projection;
+  explicit SceneMatrices(const SceneSpec& scene)
+      : model(scene.model.matrix()), view(view_matrix(scene)), projection(projection_matrix(scene)) {}
+};
+
+UniformValue derived_value(const std::string& path, const SceneSpec& scene,
+                           const SceneMatrices& matrices) {
+  const glm::mat4& model = matrices.model;
+  const glm::mat4& view = matrices.view;
+  const glm::mat4& projection = matrices.projection;
   if (path == "model") return model;
   if (path == "view") return view;
   if (path == "projection") return projection;
@@ -130,11 +138,12 @@ Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
                                                const std::map<std::string, MadeTexture>& made) {
   std::vector<Uniform> out;
   Diagnostics diagnostics;
+  const SceneMatrices matrices(scene);
   for (const ContractUniform& u : contract.uniforms) {
     const UniformSource& source = u.source;
     switch (source.kind) {
       case UniformSource::Kind::derived:
-        out.push_back({u.name, derived_value(source.path, scene)});
+        out.push_back({u.name, derived_value(source.path, scene, matrices)});
         break;
       case UniformSource::Kind::constant:
         out.push_back({u.name, value_of(u.type, source.numbers)});

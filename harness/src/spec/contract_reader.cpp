@@ -92,27 +92,23 @@ TextureRecipe read_recipe_keys(TableReader& r, TextureRecipe recipe, const std::
       diagnostics.error(file, line_of(*n), "'bits' in " + r.context() + " must be 8 or 16");
     }
   }
-  std::string encoding = recipe.srgb ? "srgb" : "linear";
-  r.string("encoding", encoding);
-  if (encoding != "srgb" && encoding != "linear") {
-    diagnostics.error(file, r.line(),
-                      "'encoding' in " + r.context() + " must be \"linear\" or \"srgb\"");
-  }
-  recipe.srgb = encoding == "srgb";
-  std::string filter = recipe.mipmaps ? "trilinear" : "bilinear";
-  r.string("filter", filter);
-  if (filter != "trilinear" && filter != "bilinear") {
-    diagnostics.error(file, r.line(),
-                      "'filter' in " + r.context() + " must be \"trilinear\" or \"bilinear\"");
-  }
-  recipe.mipmaps = filter == "trilinear";
-  std::string wrap = recipe.repeat ? "repeat" : "clamp";
-  r.string("wrap", wrap);
-  if (wrap != "repeat" && wrap != "clamp") {
-    diagnostics.error(file, r.line(),
-                      "'wrap' in " + r.context() + " must be \"repeat\" or \"clamp\"");
-  }
-  recipe.repeat = wrap == "repeat";
+  // Each of these keys is one of two words, the default first; `flag` is
+  // whether it is `flag_word`.
+  auto either = [&](const char* key, const char* first, const char* second,
+                    const char* flag_word, bool& flag) {
+    const std::string other = flag_word == std::string(first) ? second : first;
+    std::string word = flag ? flag_word : other;
+    r.string(key, word);
+    if (word != first && word != second) {
+      diagnostics.error(file, r.line(),
+                        "'" + std::string(key) + "' in " + r.context() + " must be \"" + first +
+                            "\" or \"" + second + "\"");
+    }
+    flag = word == flag_word;
+  };
+  either("encoding", "linear", "srgb", "srgb", recipe.srgb);
+  either("filter", "trilinear", "bilinear", "trilinear", recipe.mipmaps);
+  either("wrap", "repeat", "clamp", "repeat", recipe.repeat);
   r.boolean("from_averaged_normals", recipe.from_averaged_normals);
   if (recipe.srgb && recipe.bits != 8) {
     diagnostics.error(file, r.line(),

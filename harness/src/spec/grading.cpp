@@ -51,7 +51,7 @@ std::vector<Slot> slots_of(const Contract& contract) {
     }
     Slot slot;
     slot.key = u.source.path;
-    slot.components = u.type == "vec2" ? 2 : u.type == "vec4" ? 4 : u.type == "vec3" ? 3 : 1;
+    slot.components = components_of(u.type);
     slots.push_back(slot);
   }
   slots.push_back({"rotate", 3, false, {}, {}});
