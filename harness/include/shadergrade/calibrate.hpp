@@ -98,4 +98,51 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks);
 // what is wrong otherwise, one message each.
 Diagnostics check_calibration(const std::vector<TaskCalibration>& tasks, double required_margin);
 
+// What stops `calibrate --write`: a correct alternative that fails or did
+// not render, a mistake that passes, a render that failed, or a task with no
+// alternative or no mistake (the rule then has no end to centre between).
+// Empty when every task's suggested bounds may be written.
+Diagnostics check_writable(const std::vector<TaskCalibration>& tasks);
+
+// What set a task's suggested bounds, as one sentence for the comment above
+// its tolerance line: the worst alternative and the weakest mistake, as
+// shares of the default bounds, and what the rule made of them.
+std::string calibration_comment(const TaskCalibration& task);
+
+// --- Writing the bounds into a sheet (write_tolerances.cpp) ----------------
+
+// One task's new bounds, and the sentence that explains them.
+struct ToleranceEdit {
+  std::string task;
+  double max_error_share = 0;
+  double max_mean_error = 0;
+  std::string comment;  // "Calibrated: ...", written above as a block of # lines
+};
+
+struct ToleranceRewrite {
+  std::string text;
+  std::vector<std::string> changed;  // the tasks whose lines differ, in the edits' order
+};
+
+// The sheet's TOML text with each edited [[task]]'s tolerance line set:
+// max_error_share and max_mean_error replaced or added in its inline table,
+// every other key and byte of the line kept; a task without one gets a
+// tolerance line after its last key. Above the line, a comment block that
+// starts with "# Calibrated" is replaced by the edit's comment (wrapped into
+// lines under 80 columns); any other comment stays. Nothing else changes, so
+// applying the same edits again gives the same text. Errors (the text does
+// not parse, a task is not there, a tolerance that is no one-line inline
+// table) name `display_path` and the line.
+Result<ToleranceRewrite> edit_tolerances(const std::string& text, const std::string& display_path,
+                                         const std::vector<ToleranceEdit>& edits);
+
+// The spec file that holds the tasks of the sheet `path` names (a folder's
+// sheet.toml or the file itself), as load_sheet resolves it: for a grading
+// file, the public sheet its [grading] table names.
+Result<std::filesystem::path> task_file_of(const std::filesystem::path& path);
+
+// A bound as TOML: the shortest decimal that reads back as the same double,
+// in fixed notation and always with a point ("0.00025", "0.05", "1.0").
+std::string toml_float(double value);
+
 }  // namespace sg

@@ -163,6 +163,10 @@ double TaskCalibration::margin() const {
 
 namespace {
 
+// An alternative that matches exactly gives no lower end; a hundredth of the
+// default bounds stands in for it, so the factor stays finite.
+constexpr double kExactStandIn = 0.01;
+
 // Usage against the default bounds (Tolerance{}), which the rule scales; it
 // does not move when a spec's bounds do, so the rule has a fixed point.
 double default_usage(const CalibrationScore& s) {
@@ -170,28 +174,31 @@ double default_usage(const CalibrationScore& s) {
   return std::max(s.share / defaults.max_error_share, s.mean / defaults.max_mean_error);
 }
 
+// Two significant digits, so the numbers in a spec stay readable. The
+// division by an exact power of ten makes the result the double nearest to
+// the two-digit decimal, which prints as it: 0.00025, not 0.00025000000000000006.
+double two_significant_digits(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return v;
+  const int exponent = static_cast<int>(std::floor(std::log10(v))) - 1;
+  double power = 1;  // 10^|exponent|, exact up to 10^22
+  for (int i = 0; i < std::abs(exponent); ++i) power *= 10;
+  return exponent < 0 ? std::round(v * power) / power : std::round(v / power) * power;
+}
+
 }  // namespace
 
 double TaskCalibration::centring_factor() const {
   const MistakeOutcome* weakest = weakest_mistake();
   if (!weakest || !weakest->strongest || !worst_alternative) return 1.0;
-  // An alternative that matches exactly gives no lower end; a hundredth of
-  // the default bounds stands in for it, so the factor stays finite.
-  const double low = std::max(default_usage(*worst_alternative), 0.01);
+  const double low = std::max(default_usage(*worst_alternative), kExactStandIn);
   return std::sqrt(low * default_usage(*weakest->strongest));
 }
 
 Tolerance TaskCalibration::suggested_tolerance() const {
-  // Rounded to two significant digits, so the numbers in a spec stay readable.
-  auto round2 = [](double v) {
-    if (v <= 0) return v;
-    const double scale = std::pow(10.0, std::floor(std::log10(v)) - 1);
-    return std::round(v / scale) * scale;
-  };
   const double f = std::clamp(centring_factor(), kTighterLimit, 1.0);
   Tolerance t = tolerance;
-  t.max_error_share = round2(Tolerance{}.max_error_share * f);
-  t.max_mean_error = round2(Tolerance{}.max_mean_error * f);
+  t.max_error_share = two_significant_digits(Tolerance{}.max_error_share * f);
+  t.max_mean_error = two_significant_digits(Tolerance{}.max_mean_error * f);
   return t;
 }
 
@@ -306,20 +313,31 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
   return out.str();
 }
 
+namespace {
+
+// The task's wrong verdicts and failed renders.
+void verdict_errors(const TaskCalibration& t, Diagnostics& out) {
+  out.append(t.diagnostics);
+  for (const auto& a : t.failing_alternatives) {
+    out.error("", 0,
+              "task " + t.task + ": correct alternative '" + a.entry + "' fails scene '" + a.scene +
+                  "' (" + a.reference + ")");
+  }
+  for (const auto& m : t.mistakes) {
+    if (!m.caught()) {
+      out.error("", 0,
+                "task " + t.task + ": known mistake '" + m.id + "' passes every public scene");
+    }
+  }
+}
+
+}  // namespace
+
 Diagnostics check_calibration(const std::vector<TaskCalibration>& tasks, double required_margin) {
   Diagnostics out;
   for (const TaskCalibration& t : tasks) {
-    out.append(t.diagnostics);
-    for (const auto& a : t.failing_alternatives) {
-      out.error("", 0,
-                "task " + t.task + ": correct alternative '" + a.entry + "' fails scene '" +
-                    a.scene + "' (" + a.reference + ")");
-    }
+    verdict_errors(t, out);
     for (const auto& m : t.mistakes) {
-      if (!m.caught()) {
-        out.error("", 0,
-                  "task " + t.task + ": known mistake '" + m.id + "' passes every public scene");
-      }
       if (m.diagnosed_on.empty()) {
         out.error("", 0,
                   "task " + t.task + ": the diagnosis never names known mistake '" + m.id + "'");
@@ -332,6 +350,61 @@ Diagnostics check_calibration(const std::vector<TaskCalibration>& tasks, double 
     }
   }
   return out;
+}
+
+Diagnostics check_writable(const std::vector<TaskCalibration>& tasks) {
+  Diagnostics out;
+  if (tasks.empty()) out.error("", 0, "no task was calibrated");
+  for (const TaskCalibration& t : tasks) {
+    verdict_errors(t, out);
+    if (t.alternatives == 0) out.error("", 0, "task " + t.task + ": no correct alternative");
+    if (t.mistakes.empty()) out.error("", 0, "task " + t.task + ": no known mistake");
+  }
+  return out;
+}
+
+namespace {
+
+// "11", "0.1", "132": two significant digits, whole numbers from 100 on.
+std::string two_digits(double v) { return fixed(v >= 100 ? "%.0f" : "%.2g", v); }
+
+// "hidden scene torus-seed3-1 vs softpipe", "scene sphere-lowpoly".
+std::string where(const TaskCalibration& t, const CalibrationScore& s) {
+  const bool hidden = std::any_of(t.scenes.begin(), t.scenes.end(), [&](const auto& row) {
+    return row.scene == s.scene && row.hidden;
+  });
+  return std::string(hidden ? "hidden scene " : "scene ") + s.scene +
+         (s.reference == "same renderer" ? "" : " vs " + s.reference);
+}
+
+}  // namespace
+
+std::string calibration_comment(const TaskCalibration& t) {
+  std::string out = "Calibrated: ";
+  if (!t.worst_alternative) {
+    out += "no correct alternative";
+  } else if (const double u = default_usage(*t.worst_alternative); u == 0) {
+    out += "alternatives exact";
+  } else {
+    out += "worst alternative " + t.worst_alternative->entry + " at " + two_digits(u * 100) +
+           "% of the defaults (" + where(t, *t.worst_alternative) +
+           (u < kExactStandIn ? ", counted as " + two_digits(kExactStandIn * 100) + "%" : "") + ")";
+  }
+  const MistakeOutcome* weakest = t.weakest_mistake();
+  if (weakest && weakest->strongest) {
+    out += "; weakest mistake " + weakest->id + " at " +
+           two_digits(default_usage(*weakest->strongest)) + " times the defaults (" +
+           where(t, *weakest->strongest) + ")";
+  } else {
+    out += "; no known mistake";
+  }
+  const double f = t.centring_factor();
+  out += "; the rule gives " + two_digits(f);
+  if (f > 1) out += ", held at the defaults";
+  if (f < TaskCalibration::kTighterLimit) {
+    out += ", held at " + two_digits(TaskCalibration::kTighterLimit);
+  }
+  return out + ".";
 }
 
 }  // namespace sg
