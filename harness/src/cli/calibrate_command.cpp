@@ -7,8 +7,10 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/calibrate.hpp"
+#include "shadergrade/files.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg::cli {
 
@@ -25,7 +27,51 @@ struct CalibrateOptions {
   std::string report;
   double required_margin = 1.0;
   bool baked = false;
+  bool write = false;
 };
+
+// --write: each calibrated task's suggested bounds, with the comment that
+// explains them, into the file that holds the tasks. Only a sound
+// calibration is written: bounds centred between catalogues that are not
+// both right would move a verdict.
+int write_suggested(const std::string& sheet, const std::vector<TaskCalibration>& tasks) {
+  const Diagnostics blockers = check_writable(tasks);
+  if (blockers.has_errors()) {
+    std::cout << "--write: nothing written, since calibrating needs every verdict right:\n";
+    for (const auto& d : blockers) std::cout << "  " << d.to_string() << "\n";
+    return kExitFail;
+  }
+  auto file = task_file_of(sheet);
+  if (!file) {
+    print_diagnostics(file.diagnostics());
+    return kExitSetup;
+  }
+  const std::string shown = display_path(*file);
+  auto text = read_file(*file);
+  if (!text) {
+    std::cerr << "error: " << shown << ": cannot read the sheet spec\n";
+    return kExitSetup;
+  }
+  std::vector<ToleranceEdit> edits;
+  for (const TaskCalibration& t : tasks) {
+    const Tolerance suggested = t.suggested_tolerance();
+    edits.push_back(
+        {t.task, suggested.max_error_share, suggested.max_mean_error, calibration_comment(t)});
+  }
+  auto rewrite = edit_tolerances(*text, shown, edits);
+  if (!rewrite) {
+    print_diagnostics(rewrite.diagnostics());
+    return kExitSetup;
+  }
+  if (rewrite->changed.empty()) {
+    std::cout << "--write: " << shown << " unchanged; its bounds are as calibrated\n";
+    return kExitPass;
+  }
+  if (!write_output(*file, rewrite->text)) return kExitSetup;
+  std::cout << "--write: wrote " << shown << ", the tolerance of task "
+            << join_names(rewrite->changed) << "\n";
+  return kExitPass;
+}
 
 int run_calibrate(const CalibrateOptions& opt) {
   auto sheet = load_sheet(opt.common.sheet);
@@ -100,6 +146,10 @@ int run_calibrate(const CalibrateOptions& opt) {
   if (!opt.report.empty()) {
     if (!write_output(opt.report, report)) return kExitSetup;
   }
+  if (opt.write) {
+    const int written = write_suggested(opt.common.sheet, tasks);
+    if (written != kExitPass) return written;
+  }
   return problems.has_errors() ? kExitFail : kExitPass;
 }
 
@@ -111,7 +161,8 @@ Command add_calibrate_command(CLI::App& app) {
       "calibrate",
       "run the correct alternatives and the known mistakes and show the margins of the "
       "tolerances\n\nExamples:\n  shadergrade calibrate --sheet grading/sheet1.toml\n"
-      "  shadergrade calibrate --reference-images softpipe=out/softpipe-images");
+      "  shadergrade calibrate --reference-images softpipe=out/softpipe-images\n"
+      "  shadergrade calibrate --sheet grading/sheet1.toml --task gouraud --write");
   add_common(cmd, opt->common);
   cmd->add_option("--alternatives", opt->alternatives, "catalogue of correct alternatives")
       ->capture_default_str();
@@ -125,6 +176,10 @@ Command add_calibrate_command(CLI::App& app) {
                   "fail unless every task's margin is at least this factor")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_flag("--write", opt->write,
+                "write each calibrated task's suggested bounds, with a comment on what set "
+                "them, into the sheet.toml that holds the tasks (a grading file's public "
+                "sheet); only when every verdict is right");
   cmd->add_flag("--baked", opt->baked,
                 "use the baked images of the references and mistakes, as a student's kit does");
   return {cmd, [opt] { return run_calibrate(*opt); }};
