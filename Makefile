@@ -2,6 +2,7 @@
 #   make check   install what is missing, build, and check student/sheet1
 #   make test    install what is missing, build, and run every test
 #   make package a .deb of the command and the public sheets, in build/
+#   make golden  rewrite the report tests' golden files (tests/data/golden/)
 # and the sanitizer checks of CI (clang; one build folder serves both):
 #   make sanitize   the unit tests and the fuzz regressions under ASan and UBSan
 #   make fuzz       each fuzzer for FUZZ_SECONDS, FUZZ_JOBS of them at once
@@ -21,7 +22,7 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all setup build check test bench clean sanitize fuzz package
+.PHONY: all setup build check test golden bench clean sanitize fuzz package
 
 all: build
 
@@ -47,6 +48,13 @@ test:
 	@scripts/untracked-files.sh --since $(BUILD)/untracked-before-tests.txt
 	@echo; echo "Calibration margins (full tables in $(BUILD)/calibration/):"
 	@grep -hE '^(renderer|task |  (worst correct:|weakest mistake:|margin ))' $(BUILD)/calibration/*/*.txt
+
+# The golden files hold the whole output of the reports for fixed results;
+# this writes what the reports say now over them, for review with git diff.
+golden: setup $(BUILD)/Makefile
+	cmake --build $(BUILD) -j $(JOBS) --target sg_report_tests
+	SHADERGRADE_UPDATE_GOLDEN=1 ctest --test-dir $(BUILD) -R Golden --output-on-failure
+	@git status --short -- tests/data/golden 2>/dev/null || true
 
 $(SANITIZE_BUILD)/Makefile:
 	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
