@@ -51,6 +51,9 @@ struct CameraSpec {
   float fov_degrees = 45.0f;  // vertical
   float near_plane = 0.1f;
   float far_plane = 100.0f;
+  // Above 0, an orthographic view this many units high (a render pass's
+  // camera, such as a directional light's), else a perspective one.
+  float ortho_height = 0.0f;
 };
 
 // An image a scene gives: a file, or (where the sheet's [image.<id>] allows
@@ -114,6 +117,11 @@ struct TextureRecipe {
   bool mipmaps = true;        // trilinear with mip levels, else bilinear
   bool repeat = true;         // else clamped to the edge
   bool from_averaged_normals = false;  // lean-*: the chain from averaged normals, not moments
+  // A render pass's target instead of an image (then `image` and `make` are
+  // unused): the sampler reads what pass `pass` drew in this render.
+  std::string pass;
+  bool compare = false;  // a sampler2DShadow: depth compared with GL_LEQUAL
+  bool nearest = false;  // a pass's target read without filtering
 
   std::string canonical() const;
   bool operator==(const TextureRecipe& other) const { return canonical() == other.canonical(); }
@@ -145,6 +153,7 @@ struct UniformSource {
     constant, // `numbers`
     texture,  // a sampler: the unit of its texture (TextureSettings)
     texture_value,  // a value the recipe of sampler `texture` gives: `path` ("scale")
+    pass_value,     // a value of render pass `texture`'s camera: `path` (pass_values())
   };
   Kind kind = Kind::scene;
   std::string path;
@@ -170,12 +179,56 @@ struct ContractAttribute {
   std::string semantic;  // the mesh stream it reads: "position", "normal" or "uv"
 };
 
+// Where a render pass looks from. The eye and the target are fixed points
+// or scene values ("light.position"); the aspect is its target's.
+struct PassCamera {
+  std::string eye_path;  // a scene value, else `eye`
+  glm::vec3 eye{0.0f, 0.0f, 3.0f};
+  std::string target_path;
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_degrees = 60.0f;
+  float ortho_height = 0.0f;  // above 0: orthographic
+  float near_plane = 0.1f;
+  float far_plane = 100.0f;
+};
+
+// A render pass the sheet supplies ([pass.<name>]): its own program drawn
+// into a named target before a task's draw, which (like later passes) may
+// sample it through a sampler whose texture is { pass = "<name>" }.
+struct PassSpec {
+  std::string name;
+  int line = 0;
+  std::filesystem::path vertex_file;  // resolved against the sheet folder
+  std::filesystem::path fragment_file;
+  // "colour", "depth" (a depth texture, as a shadow map is) or "cube" (six
+  // colour faces drawn from the camera's eye, 90 degrees each, in GL's order
+  // +X, -X, +Y, -Y, +Z, -Z).
+  std::string target = "colour";
+  std::string format = "rgba8";  // colour and cube: "rgba8", "rgba16f" or "rgba32f"
+  int width = 1024;
+  int height = 1024;  // a cube's faces are width x width
+  // One triangle over the whole target (a post-process) instead of the
+  // scene's mesh; its positions are in clip space, its uv 0 to 1 on screen.
+  bool fullscreen = false;
+  // Else the scene's own camera, as a post-process or an off-screen copy of
+  // the scene wants.
+  bool own_camera = false;
+  PassCamera camera;
+  glm::vec3 clear_color{0.0f};
+
+  std::string canonical() const;
+};
+
 // The whole contract between a sheet and its shaders: everything the
 // harness binds, by the sheet's names.
 struct Contract {
   std::vector<ContractAttribute> attributes;
   std::vector<ContractUniform> uniforms;
   std::vector<ImageSlot> images;
+  std::vector<PassSpec> passes;
+
+  const PassSpec* find_pass(const std::string& name) const;
 
   const ContractUniform* find_uniform(const std::string& name) const;
   const ImageSlot* find_image(const std::string& id) const;
@@ -187,6 +240,10 @@ struct Contract {
 // The derived sources a uniform may name, with their GLSL types.
 const std::vector<std::pair<std::string, std::string>>& derived_sources();
 
+// What a uniform may take of a render pass's camera ("pass.<name>.<value>"),
+// with their GLSL types: view, projection, view_projection, eye.
+const std::vector<std::pair<std::string, std::string>>& pass_values();
+
 struct TaskSpec {
   std::string id;
   std::string title;
@@ -196,6 +253,10 @@ struct TaskSpec {
   std::string vertex_file;  // relative to the student's folder
   std::string fragment_file;
   std::vector<std::string> scenes;  // ids into SheetSpec::scenes, in order
+  // The sheet's render passes drawn, in this order, before the task's own
+  // shaders; the student writes the last draw, the sheet the ones before.
+  std::vector<std::string> passes;
+  bool fullscreen = false;  // the task draws one full-screen triangle (a post-process)
   Tolerance tolerance;
 };
 

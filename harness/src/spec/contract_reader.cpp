@@ -118,6 +118,32 @@ TextureRecipe read_recipe_keys(TableReader& r, TextureRecipe recipe, const std::
   return recipe;
 }
 
+// The keys of a sampler that reads a render pass's target: which pass, and
+// how it is filtered (bilinear by default: a target has no mip chain unless
+// a sampler asks for trilinear) and wrapped (clamped by default).
+TextureRecipe read_target_keys(TableReader& r, TextureRecipe recipe, const std::string& file,
+                               Diagnostics& diagnostics) {
+  r.string("pass", recipe.pass, recipe.pass.empty());
+  std::string filter = recipe.nearest ? "nearest" : recipe.mipmaps ? "trilinear" : "bilinear";
+  r.string("filter", filter);
+  if (filter != "nearest" && filter != "bilinear" && filter != "trilinear") {
+    diagnostics.error(file, r.line(),
+                      "'filter' in " + r.context() +
+                          " must be \"nearest\", \"bilinear\" or \"trilinear\"");
+  } else {
+    recipe.nearest = filter == "nearest";
+    recipe.mipmaps = filter == "trilinear";
+  }
+  std::string wrap = recipe.repeat ? "repeat" : "clamp";
+  r.string("wrap", wrap);
+  if (wrap != "repeat" && wrap != "clamp") {
+    diagnostics.error(file, r.line(),
+                      "'wrap' in " + r.context() + " must be \"clamp\" or \"repeat\"");
+  }
+  recipe.repeat = wrap == "repeat";
+  return recipe;
+}
+
 }  // namespace
 
 // `uniforms` of [interface]: each with exactly one of source, value, texture.
@@ -172,17 +198,19 @@ void read_uniforms(const toml::array& list, Contract& contract, TextureSettings&
     };
     if (texture) {
       u.source.kind = UniformSource::Kind::texture;
-      if (known_type && u.type != "sampler2D") {
-        diagnostics.error(file, u.line,
-                          context + " is a " + u.type +
-                              ": this harness makes 2D textures from scene images; a " + u.type +
-                              " needs a render pass, which sheets cannot declare yet");
-        continue;
-      }
       const toml::table* tt = texture->as_table();
       if (!tt) {
         diagnostics.error(file, line_of(*texture),
-                          "'texture' of " + context + " must be a table { image = ... }");
+                          "'texture' of " + context +
+                              " must be a table { image = ... } or { pass = ... }");
+        continue;
+      }
+      const bool of_pass = tt->contains("pass");
+      if (known_type && !of_pass && u.type != "sampler2D") {
+        diagnostics.error(file, u.line,
+                          context + " is a " + u.type +
+                              ": textures made from scene images are 2D; a " + u.type +
+                              " reads a render pass's target: texture = { pass = \"<name>\" }");
         continue;
       }
       TableReader tr(*tt, "the texture of " + context, file, diagnostics);
@@ -190,9 +218,16 @@ void read_uniforms(const toml::array& list, Contract& contract, TextureSettings&
       recipe.sampler = u.name;
       recipe.line = line_of(*tt);
       recipe.unit = static_cast<int>(textures.recipes.size());
-      recipe = read_recipe_keys(tr, recipe, file, diagnostics);
-      if (recipe.image.empty()) {
-        diagnostics.error(file, recipe.line, "the texture of " + context + " needs 'image'");
+      if (of_pass) {
+        recipe.compare = u.type == "sampler2DShadow";
+        recipe.mipmaps = false;
+        recipe.repeat = false;
+        recipe = read_target_keys(tr, recipe, file, diagnostics);
+      } else {
+        recipe = read_recipe_keys(tr, recipe, file, diagnostics);
+        if (recipe.image.empty()) {
+          diagnostics.error(file, recipe.line, "the texture of " + context + " needs 'image'");
+        }
       }
       textures.recipes.push_back(recipe);
       u.source.texture = u.name;
@@ -207,7 +242,28 @@ void read_uniforms(const toml::array& list, Contract& contract, TextureSettings&
       const auto& derived = derived_sources();
       auto it = std::find_if(derived.begin(), derived.end(),
                              [&](const auto& d) { return d.first == *path; });
-      if (it != derived.end()) {
+      if (path->starts_with("pass.")) {
+        // "pass.<name>.<value>": of a render pass's camera.
+        u.source.kind = UniformSource::Kind::pass_value;
+        const std::size_t dot = path->rfind('.');
+        u.source.texture = dot > 5 ? path->substr(5, dot - 5) : std::string();
+        u.source.path = path->substr(dot + 1);
+        const auto& values = pass_values();
+        auto known = std::find_if(values.begin(), values.end(),
+                                  [&](const auto& v) { return v.first == u.source.path; });
+        if (u.source.texture.empty() || known == values.end()) {
+          std::vector<std::string> names;
+          for (const auto& v : values) names.push_back(v.first);
+          diagnostics.error(file, line_of(*source),
+                            "'source' of " + context + " is '" + *path +
+                                "'; a pass gives pass.<name>.<value>, the value one of " +
+                                join_names(names, " or "));
+        } else if (known_type && known->second != u.type) {
+          diagnostics.error(file, line_of(*source),
+                            context + " is declared " + u.type + ", but '" + *path + "' is a " +
+                                known->second);
+        }
+      } else if (it != derived.end()) {
         u.source.kind = UniformSource::Kind::derived;
         if (known_type && it->second != u.type) {
           diagnostics.error(file, line_of(*source),
@@ -369,7 +425,8 @@ void read_texture_settings(const toml::table& t, const std::string& context,
       continue;
     }
     TableReader r(*changes, "the texture of '" + sampler + "' in " + context, file, diagnostics);
-    *recipe = read_recipe_keys(r, *recipe, file, diagnostics);
+    *recipe = recipe->pass.empty() ? read_recipe_keys(r, *recipe, file, diagnostics)
+                                   : read_target_keys(r, *recipe, file, diagnostics);
   }
 }
 
@@ -380,6 +437,8 @@ std::string TextureRecipe::canonical() const {
   s << "texture " << sampler << " unit=" << unit << " image=" << image << " make=" << make
     << " bits=" << bits << " srgb=" << srgb << " mipmaps=" << mipmaps << " repeat=" << repeat
     << " averaged=" << from_averaged_normals;
+  // Only where set, so that the sheets without passes keep their hashes.
+  if (!pass.empty()) s << " pass=" << pass << " compare=" << compare << " nearest=" << nearest;
   return s.str();
 }
 
@@ -443,7 +502,24 @@ std::string Contract::canonical() const {
     s << "image " << i.id << " height=" << i.height_maps << " missing=";
     spec_detail::write_numbers(s, {i.missing.r, i.missing.g, i.missing.b}) << '\n';
   }
+  for (const auto& p : passes) s << p.canonical() << '\n';
   return s.str();
+}
+
+const PassSpec* Contract::find_pass(const std::string& name) const {
+  for (const auto& p : passes)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const std::vector<std::pair<std::string, std::string>>& pass_values() {
+  static const std::vector<std::pair<std::string, std::string>> values = {
+      {"view", "mat4"},
+      {"projection", "mat4"},
+      {"view_projection", "mat4"},  // world space to the pass's clip space
+      {"eye", "vec3"},
+  };
+  return values;
 }
 
 const std::vector<std::pair<std::string, std::string>>& derived_sources() {

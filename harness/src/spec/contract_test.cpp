@@ -174,7 +174,7 @@ TEST(Contract, StreamsAndTexturesAreCheckedWithTheirLines) {
   EXPECT_TRUE(has_error(d, normal_line, "takes location 3, which another attribute has"));
   EXPECT_TRUE(has_error(d, line_with(text, "normal_mop"), "'bits' in the texture of uniform 'Normals' must be 8 or 16"));
   EXPECT_TRUE(has_error(d, line_with(text, "normal_mop"), "did you mean 'normal_map'?"));
-  EXPECT_TRUE(has_error(d, line_with(text, "\"Sky\""), "needs a render pass"));
+  EXPECT_TRUE(has_error(d, line_with(text, "\"Sky\""), "reads a render pass's target"));
 }
 
 TEST(Contract, AMistakeChangesTheRecipesItNamesAndKeepsTheRest) {
@@ -227,6 +227,190 @@ textures = { Normal = { bits = 9 } }
             std::string::npos)
       << broken.diagnostics().to_string();
   std::filesystem::remove_all(dir);
+}
+
+
+// A sheet with render passes: a shadow map, an environment cube and an HDR
+// target under a full-screen task. Its shaders are files in `dir`.
+const char* kPassSheet = R"([sheet]
+id = "p"
+version = "1"
+
+[pass.shadow]
+vertex = "depth.vert"
+fragment = "depth.frag"
+target = "depth"
+size = [256, 128]
+camera = { eye = "light.position", target = [0, 0, 0], ortho = 4, near = 0.5, far = 12 }
+
+[pass.sky]
+vertex = "sky.vert"
+fragment = "sky.frag"
+target = "cube"
+size = 64
+camera = { eye = [0, 1, 0] }
+
+[pass.hdr]
+vertex = "depth.vert"
+fragment = "sky.frag"
+format = "rgba16f"
+size = [32, 32]
+draw = "fullscreen"
+clear = [0.5, 0, 0]
+
+[interface]
+attributes = [{ name = "p", type = "vec3", location = 0, semantic = "position" }]
+outputs = [{ name = "c", type = "vec4", location = 0 }]
+uniforms = [
+  { name = "L",      type = "vec3", source = "light.position", default = [1, 4, 2] },
+  { name = "LightVP", type = "mat4", source = "pass.shadow.view_projection" },
+  { name = "SkyEye", type = "vec3", source = "pass.sky.eye" },
+  { name = "Shadow", type = "sampler2DShadow", texture = { pass = "shadow" } },
+  { name = "Depth",  type = "sampler2D", texture = { pass = "shadow", filter = "nearest" } },
+  { name = "Sky",    type = "samplerCube", texture = { pass = "sky", filter = "trilinear" } },
+  { name = "Hdr",    type = "sampler2D", texture = { pass = "hdr", wrap = "repeat" } },
+]
+
+[scene.ball]
+mesh = { kind = "sphere" }
+
+[[task]]
+id = "a"
+vertex = "a.vert"
+fragment = "a.frag"
+scenes = ["ball"]
+passes = ["shadow", "sky", "hdr"]
+draw = "fullscreen"
+)";
+
+struct PassSheetDir {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg-pass-test";
+  PassSheetDir() {
+    std::filesystem::create_directories(dir);
+    for (const char* name : {"depth.vert", "depth.frag", "sky.vert", "sky.frag"})
+      std::ofstream(dir / name) << "#version 330 core\nvoid main() {}\n";
+  }
+  ~PassSheetDir() { std::filesystem::remove_all(dir); }
+  Result<SheetSpec> parse(const std::string& text) const {
+    return parse_sheet(text, "sheet.toml", dir);
+  }
+};
+
+TEST(Contract, PassesAreReadWithTheirTargetsCamerasAndSamplers) {
+  PassSheetDir files;
+  auto sheet = files.parse(kPassSheet);
+  ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
+  const Contract& c = sheet->contract;
+  ASSERT_EQ(c.passes.size(), 3u);
+  const PassSpec* shadow = c.find_pass("shadow");
+  ASSERT_NE(shadow, nullptr);
+  EXPECT_EQ(shadow->target, "depth");
+  EXPECT_EQ(shadow->width, 256);
+  EXPECT_EQ(shadow->height, 128);
+  EXPECT_TRUE(shadow->own_camera);
+  EXPECT_EQ(shadow->camera.eye_path, "light.position");
+  EXPECT_FLOAT_EQ(shadow->camera.ortho_height, 4.0f);
+  EXPECT_EQ(shadow->vertex_file, (files.dir / "depth.vert").lexically_normal());
+  const PassSpec* sky = c.find_pass("sky");
+  ASSERT_NE(sky, nullptr);
+  EXPECT_EQ(sky->target, "cube");
+  EXPECT_EQ(sky->width, 64);
+  EXPECT_EQ(sky->height, 64);
+  EXPECT_EQ(sky->camera.eye, glm::vec3(0, 1, 0));
+  const PassSpec* hdr = c.find_pass("hdr");
+  ASSERT_NE(hdr, nullptr);
+  EXPECT_EQ(hdr->format, "rgba16f");
+  EXPECT_TRUE(hdr->fullscreen);
+  EXPECT_FALSE(hdr->own_camera);
+  EXPECT_EQ(hdr->clear_color, glm::vec3(0.5f, 0, 0));
+
+  const TextureRecipe* compare = sheet->textures.find("Shadow");
+  ASSERT_NE(compare, nullptr);
+  EXPECT_EQ(compare->pass, "shadow");
+  EXPECT_TRUE(compare->compare);
+  EXPECT_FALSE(compare->mipmaps);
+  EXPECT_FALSE(compare->repeat);
+  EXPECT_TRUE(sheet->textures.find("Depth")->nearest);
+  EXPECT_FALSE(sheet->textures.find("Depth")->compare);
+  EXPECT_TRUE(sheet->textures.find("Sky")->mipmaps);
+  EXPECT_TRUE(sheet->textures.find("Hdr")->repeat);
+  // Units follow the samplers' order, whatever they read.
+  EXPECT_EQ(sheet->textures.find("Hdr")->unit, 3);
+
+  const ContractUniform* vp = c.find_uniform("LightVP");
+  ASSERT_NE(vp, nullptr);
+  EXPECT_EQ(vp->source.kind, UniformSource::Kind::pass_value);
+  EXPECT_EQ(vp->source.texture, "shadow");
+  EXPECT_EQ(vp->source.path, "view_projection");
+
+  const TaskSpec& task = sheet->tasks.front();
+  EXPECT_EQ(task.passes, (std::vector<std::string>{"shadow", "sky", "hdr"}));
+  EXPECT_TRUE(task.fullscreen);
+  // The passes are part of what a render depends on.
+  EXPECT_NE(c.canonical().find("pass sky"), std::string::npos);
+}
+
+TEST(Contract, WhatNamesAPassIsCheckedAtItsLine) {
+  PassSheetDir files;
+  std::string text = replaced(kPassSheet, R"(texture = { pass = "shadow" } })",
+                              R"(texture = { pass = "shadows" } })");
+  text = replaced(text, R"({ name = "Sky",    type = "samplerCube", texture = { pass = "sky", filter = "trilinear" } })",
+                  R"({ name = "Sky",    type = "samplerCube", texture = { pass = "hdr" } })");
+  text = replaced(text, R"(texture = { pass = "shadow", filter = "nearest" } })",
+                  R"(texture = { pass = "shadow", filter = "trilinear" } })");
+  text = replaced(text, R"(source = "pass.sky.eye")", R"(source = "pass.sky.view")");
+  text = replaced(text, R"(type = "mat4", source = "pass.shadow.view_projection")",
+                  R"(type = "vec3", source = "pass.shadow.view_projection")");
+  text = replaced(text, R"(passes = ["shadow", "sky", "hdr"])", R"(passes = ["shadow", "skys"])");
+  text = replaced(text, "size = 64", "size = [64, 32]");
+  text = replaced(text, R"(fragment = "sky.frag"
+format)", R"(fragment = "missing.frag"
+format)");
+  text = replaced(text, R"(eye = "light.position")", R"(eye = "light.spot")");
+  auto sheet = files.parse(text);
+  ASSERT_FALSE(sheet.ok());
+  const Diagnostics& d = sheet.diagnostics();
+  EXPECT_TRUE(has_error(d, line_with(text, "\"shadows\""),
+                        "reads pass 'shadows', which no [pass.shadows] declares; did you mean "
+                        "'shadow'?"))
+      << d.to_string();
+  EXPECT_TRUE(has_error(d, line_with(text, "name = \"Sky\""),
+                        "uniform 'Sky' is a samplerCube, which cannot read the colour target of "
+                        "pass 'hdr' (a sampler2D does)"));
+  EXPECT_TRUE(has_error(d, line_with(text, "name = \"Depth\""),
+                        "a depth target has no mip chain"));
+  EXPECT_TRUE(has_error(d, line_with(text, "name = \"SkyEye\""),
+                        "takes the view of pass 'sky', a cube with six"));
+  EXPECT_TRUE(has_error(d, line_with(text, "pass.shadow.view_projection"),
+                        "is declared vec3, but 'pass.shadow.view_projection' is a mat4"));
+  EXPECT_TRUE(has_error(d, line_with(text, "[[task]]"),
+                        "task 'a' draws pass 'skys', which no [pass.skys] declares; did you "
+                        "mean 'sky'?"))
+      << d.to_string();
+  EXPECT_TRUE(has_error(d, line_with(text, "[pass.sky]"), "a cube's faces are square"));
+  EXPECT_TRUE(has_error(d, line_with(text, "[pass.hdr]"), "no shader file"));
+  EXPECT_TRUE(has_error(d, line_with(text, "[pass.shadow]"),
+                        "looks from or at 'light.spot', which no vec3 uniform takes"));
+}
+
+TEST(Contract, PassKeysOfTheWrongKindAreErrors) {
+  PassSheetDir files;
+  std::string text = replaced(kPassSheet, R"(target = "depth")", R"(target = "depth"
+format = "rgba8")");
+  text = replaced(text, R"(target = "cube")", R"(target = "sphere")");
+  text = replaced(text, R"(draw = "fullscreen"
+clear)", R"(draw = "quad"
+clear)");
+  text = replaced(text, R"(camera = { eye = [0, 1, 0] })", R"(camera = { target = [0, 1, 0] })");
+  auto sheet = files.parse(text);
+  ASSERT_FALSE(sheet.ok());
+  const Diagnostics& d = sheet.diagnostics();
+  EXPECT_TRUE(has_error(d, line_with(text, "[pass.shadow]"), "a depth target has no colour format"))
+      << d.to_string();
+  EXPECT_TRUE(has_error(d, line_with(text, "\"sphere\""),
+                        "'target' in [pass.sky] must be colour, depth or cube"));
+  EXPECT_TRUE(has_error(d, line_with(text, "\"quad\""), "must be mesh or fullscreen"));
+  EXPECT_TRUE(has_error(d, line_with(text, "camera = { target"), "needs 'eye'"));
 }
 
 }  // namespace

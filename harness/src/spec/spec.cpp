@@ -261,6 +261,14 @@ TaskSpec read_task(const toml::table& t, const Tolerance& defaults, const std::s
   r.string("vertex", task.vertex_file, true);
   r.string("fragment", task.fragment_file, true);
   r.strings("scenes", task.scenes, true);
+  r.strings("passes", task.passes);
+  std::string draw = "mesh";
+  r.string("draw", draw);
+  if (draw != "mesh" && draw != "fullscreen") {
+    diagnostics.error(file, task.line,
+                      "'draw' of task '" + task.id + "' must be \"mesh\" or \"fullscreen\"");
+  }
+  task.fullscreen = draw == "fullscreen";
   if (const toml::table* tol = r.table("tolerance")) {
     read_tolerance(*tol, "task '" + task.id + "' tolerance", file, diagnostics, task.tolerance);
   }
@@ -391,6 +399,9 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
       read_outputs(*o, sheet.interface.outputs, display_path, diagnostics);
     }
   }
+  if (const toml::table* passes = top.table("pass")) {
+    read_passes(*passes, sheet.contract, dir, display_path, diagnostics);
+  }
   for (const auto& recipe : sheet.textures.recipes) {
     if (!recipe.image.empty() && !sheet.contract.find_image(recipe.image)) {
       std::vector<std::string> ids;
@@ -462,6 +473,8 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
       sheet.tasks.push_back(std::move(task));
     }
   }
+
+  check_pass_references(sheet.contract, sheet.textures, sheet.tasks, display_path, diagnostics);
 
   top.finish();
   if (diagnostics.has_errors()) return diagnostics;

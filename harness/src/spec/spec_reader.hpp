@@ -213,6 +213,15 @@ void read_uniforms(const toml::array& list, Contract& contract, TextureSettings&
 void read_outputs(const toml::array& list, std::vector<InterfaceVariable>& out,
                   const std::string& file, Diagnostics& diagnostics);
 
+// The [pass.<name>] tables (pass_reader.cpp), their shader paths resolved
+// against `dir`; then, with the uniforms and tasks read, what refers to a
+// pass: samplers of its target, values of its camera, the tasks' lists.
+void read_passes(const toml::table& passes, Contract& contract, const std::filesystem::path& dir,
+                 const std::string& file, Diagnostics& diagnostics);
+void check_pass_references(const Contract& contract, const TextureSettings& textures,
+                           const std::vector<TaskSpec>& tasks, const std::string& file,
+                           Diagnostics& diagnostics);
+
 // Reads one [scene.<id>] table; relative asset paths resolve against `dir`.
 // Its keys beyond the structural ones (mesh, model, camera ...) are the
 // contract's images and scene values, which check_scene_values checks.
