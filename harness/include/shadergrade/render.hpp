@@ -57,6 +57,15 @@ struct VertexStream {
   VertexSemantic semantic = VertexSemantic::position;
 };
 
+// A sampler of a target an earlier pass of the same render drew.
+struct TargetSampler {
+  int unit = 0;
+  std::string target;  // RenderPass::target's name
+  enum class Filter { nearest, bilinear, trilinear } filter = Filter::bilinear;
+  bool repeat = false;   // else clamped to the edge
+  bool compare = false;  // a depth target read by a sampler2DShadow (GL_LEQUAL)
+};
+
 struct DrawCall {
   const Mesh* mesh = nullptr;
   // The vertex layout: each stream at its location. Empty: position at 0,
@@ -64,6 +73,7 @@ struct DrawCall {
   std::vector<VertexStream> streams;
   std::vector<Uniform> uniforms;  // set where the program declares them, ignored otherwise
   std::vector<TextureBinding> textures;
+  std::vector<TargetSampler> targets;  // of the passes drawn before this call
   int width = 512;
   int height = 512;
   glm::vec3 clear_color{0.0f};
@@ -71,6 +81,26 @@ struct DrawCall {
 };
 
 using ProgramId = int;
+
+// What a render pass draws into, for the draws after it to sample.
+struct PassTarget {
+  std::string name;
+  enum class Kind { colour, depth, cube } kind = Kind::colour;
+  // Colour and cube faces; a depth target is GL_DEPTH_COMPONENT24.
+  enum class Format { rgba8, rgba16f, rgba32f } format = Format::rgba8;
+  int width = 512;
+  int height = 512;      // a cube's faces are width x width
+  bool mipmaps = false;  // colour and cube: a mip chain made after drawing
+};
+
+// One pass before a render's last draw: `program` drawn into `target` once,
+// or for a cube once per face, in GL's order +X, -X, +Y, -Y, +Z, -Z. The
+// calls' width and height are ignored: the target's are used.
+struct RenderPass {
+  ProgramId program = 0;
+  PassTarget target;
+  std::vector<DrawCall> calls;
+};
 
 // Locations for variables a shader declares without layout(location): bound
 // by name before linking. An explicit layout in the source wins, as GL says.
@@ -113,6 +143,12 @@ class Backend {
   // Draws the mesh into a floating-point (RGBA32F) target with a depth buffer
   // and returns the colour, row 0 at the top, each channel clamped to [0, 1].
   virtual Result<Image> draw(ProgramId program, const DrawCall& call) = 0;
+
+  // Draws `passes` in order, each into its target, then `call` as draw()
+  // does. Each draw may sample the targets of the passes before it; the
+  // targets live for this call only.
+  virtual Result<Image> draw_passes(const std::vector<RenderPass>& passes, ProgramId program,
+                                    const DrawCall& call) = 0;
 };
 
 struct BackendOptions {
@@ -139,6 +175,7 @@ struct FakeBackendCounts {
   int programs_built = 0;
   int programs_released = 0;
   int draws = 0;
+  int pass_draws = 0;  // render passes drawn before a draw
 };
 
 // A backend without GL, for tests of the grader, its caches and the

@@ -43,12 +43,29 @@ class FakeBackend final : public Backend {
   // Each pixel: red from the sources, green from the uniforms and textures,
   // blue a gradient over the image, so that another shader or another
   // scene draws another image and the same ones draw the same.
-  Result<Image> draw(ProgramId program, const DrawCall& call) override {
-    auto it = sources_.find(program);
-    if (it == sources_.end()) {
-      return single_error({}, 0, "program " + std::to_string(program) + " was not built");
+  // The passes' programs and uniforms count into the image's green.
+  Result<Image> draw_passes(const std::vector<RenderPass>& passes, ProgramId program,
+                            const DrawCall& call) override {
+    double before = 0;
+    for (const RenderPass& pass : passes) {
+      auto it = sources_.find(pass.program);
+      if (it == sources_.end()) {
+        return single_error({}, 0, "pass program " + std::to_string(pass.program) +
+                                       " was not built");
+      }
+      ++counts_->pass_draws;
+      before += static_cast<double>(it->second % 997) / 997.0;
+      for (const DrawCall& c : pass.calls) before += sum_of(c);
     }
-    ++counts_->draws;
+    return draw_with(program, call, before);
+  }
+
+  Result<Image> draw(ProgramId program, const DrawCall& call) override {
+    return draw_with(program, call, 0.0);
+  }
+
+ private:
+  static double sum_of(const DrawCall& call) {
     double uniforms = 0;
     for (const Uniform& u : call.uniforms) {
       std::visit(
@@ -66,6 +83,17 @@ class FakeBackend final : public Backend {
     for (const TextureBinding& t : call.textures) {
       if (t.image && !t.image->pixels.empty()) uniforms += t.image->pixels[0] + 0.5 * t.unit;
     }
+    for (const TargetSampler& t : call.targets) uniforms += 0.25 * (t.unit + 1);
+    return uniforms;
+  }
+
+  Result<Image> draw_with(ProgramId program, const DrawCall& call, double before) {
+    auto it = sources_.find(program);
+    if (it == sources_.end()) {
+      return single_error({}, 0, "program " + std::to_string(program) + " was not built");
+    }
+    ++counts_->draws;
+    const double uniforms = sum_of(call) + before;
     const float red = static_cast<float>(it->second % 1000) / 1000.0f;
     const float green = static_cast<float>(uniforms - std::floor(uniforms));
     Image image(call.width, call.height);
@@ -80,7 +108,6 @@ class FakeBackend final : public Backend {
     return image;
   }
 
- private:
   std::shared_ptr<FakeBackendCounts> counts_;
   std::map<ProgramId, std::uint64_t> sources_;
   ProgramId next_id_ = 1;

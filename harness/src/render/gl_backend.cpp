@@ -357,6 +357,8 @@ Result<std::unique_ptr<GlBackend>> GlBackend::create(const BackendOptions& optio
   gl.CullFace(GL_BACK);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RGB8 rows are not 4-byte multiples
   gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  // A cube map pass's faces filtered across their edges, as GPUs do today.
+  gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
   Diagnostics errors = backend->drain_errors("setting up the context");
   if (errors.has_errors()) return errors;
@@ -865,31 +867,39 @@ void GlBackend::set_uniform(Program& program, GLint location, const UniformValue
              value);
 }
 
-Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
-  if (!make_current())
-    return single_error({}, 0, "making the " + info_.name + " context current failed");
-  drain_errors("an earlier call");  // already reported there
-  ++tick_;
+Result<Image> GlBackend::draw(ProgramId program, const DrawCall& call) {
+  return draw_passes({}, program, call);
+}
 
-  // Everything that can be refused is checked before any state changes.
-  auto handle = handles_.find(program_id);
-  if (handle == handles_.end()) {
-    return single_error({}, 0,
-                        "draw with program " + std::to_string(program_id) +
-                            ", which was not built or was released");
-  }
-  Program& program = *handle->second;
-  if (call.mesh == nullptr) return single_error({}, 0, "draw without a mesh");
+GlBackend::Program* GlBackend::program_of(ProgramId id, Diagnostics& diagnostics) {
+  auto handle = handles_.find(id);
+  if (handle != handles_.end()) return handle->second;
+  diagnostics.error({}, 0,
+                    "draw with program " + std::to_string(id) + ", which was not built or was " +
+                        "released");
+  return nullptr;
+}
+
+Diagnostics GlBackend::check_size(int width, int height) const {
   const int max_width = std::min(max_renderbuffer_size_, max_viewport_[0]);
   const int max_height = std::min(max_renderbuffer_size_, max_viewport_[1]);
-  if (call.width < 1 || call.height < 1 || call.width > max_width || call.height > max_height) {
-    return single_error({}, 0,
-                        "cannot draw " + std::to_string(call.width) + "x" +
-                            std::to_string(call.height) + " pixels: the size must be 1x1 to " +
-                            std::to_string(max_width) + "x" + std::to_string(max_height));
-  }
-
+  if (width >= 1 && height >= 1 && width <= max_width && height <= max_height) return {};
   Diagnostics diagnostics;
+  diagnostics.error({}, 0,
+                    "cannot draw " + std::to_string(width) + "x" + std::to_string(height) +
+                        " pixels: the size must be 1x1 to " + std::to_string(max_width) + "x" +
+                        std::to_string(max_height));
+  return diagnostics;
+}
+
+Diagnostics GlBackend::draw_call(Program& program, const DrawCall& call,
+                                 const std::vector<LiveTarget>& targets) {
+  Diagnostics diagnostics;
+  // Everything that can be refused is checked before any state changes.
+  if (call.mesh == nullptr) {
+    diagnostics.error({}, 0, "draw without a mesh");
+    return diagnostics;
+  }
   struct Resolved {
     GLint location;
     const Uniform* uniform;
@@ -929,6 +939,23 @@ Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
       diagnostics.error({}, 0, problem);
     }
   }
+  std::vector<const LiveTarget*> sampled;
+  for (const TargetSampler& sampler : call.targets) {
+    auto it = std::find_if(targets.begin(), targets.end(),
+                           [&](const LiveTarget& t) { return t.name == sampler.target; });
+    if (sampler.unit < 0 || sampler.unit >= max_texture_units_) {
+      diagnostics.error({}, 0,
+                        "texture unit " + std::to_string(sampler.unit) + " is outside 0 to " +
+                            std::to_string(max_texture_units_ - 1));
+    } else if (it == targets.end()) {
+      diagnostics.error({}, 0,
+                        "unit " + std::to_string(sampler.unit) + " samples target '" +
+                            sampler.target + "', which no earlier pass of this render drew");
+    } else if (sampler.compare && it->kind != PassTarget::Kind::depth) {
+      diagnostics.error({}, 0, "target '" + sampler.target + "' holds no depth to compare with");
+    }
+    sampled.push_back(it == targets.end() ? nullptr : &*it);
+  }
   if (diagnostics.has_errors()) return diagnostics;
 
   MeshEntry* mesh = upload_mesh(*call.mesh, call.streams, diagnostics);
@@ -940,21 +967,13 @@ Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
     if (texture == nullptr) return diagnostics;
     texture_names.push_back(texture->texture);
   }
-  diagnostics.append(ensure_target(call.width, call.height));
-  if (diagnostics.has_errors()) return diagnostics;
 
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  gl_.Viewport(0, 0, call.width, call.height);
-  gl_.ClearColor(call.clear_color.r, call.clear_color.g, call.clear_color.b, 1.0f);
-  gl_.ClearDepth(1.0);
-  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Enable(GL_DEPTH_TEST);
   if (call.cull_back_faces) {
     gl_.Enable(GL_CULL_FACE);
   } else {
     gl_.Disable(GL_CULL_FACE);
   }
-
   gl_.UseProgram(program.id);
   for (const auto& [location, original] : program.saved)
     set_uniform(location, original.kind, original.floats, original.integer);
@@ -975,19 +994,25 @@ Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
     gl_.BindTexture(GL_TEXTURE_2D, texture_names[i]);
     gl_.BindSampler(unit, samplers_[(binding.mipmaps ? 2 : 0) + (binding.repeat ? 1 : 0)]);
   }
+  std::vector<GLuint> target_samplers(call.targets.size(), 0);
+  if (!target_samplers.empty()) {
+    gl_.GenSamplers(static_cast<GLsizei>(target_samplers.size()), target_samplers.data());
+  }
+  for (std::size_t i = 0; i < call.targets.size(); ++i) {
+    const TargetSampler& sampler = call.targets[i];
+    const auto unit = static_cast<GLuint>(sampler.unit);
+    configure_target_sampler(target_samplers[i], sampler);
+    gl_.ActiveTexture(GL_TEXTURE0 + unit);
+    gl_.BindTexture(target_binding(*sampled[i]), sampled[i]->texture);
+    gl_.BindSampler(unit, target_samplers[i]);
+  }
 
   // A uniform that could not be set would make a wrong image: none is drawn.
-  const bool drawing = !diagnostics.has_errors();
-  if (drawing) {
-    if (mesh->index_count > 0) {
-      gl_.BindVertexArray(mesh->vao);
-      gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->index_count), GL_UNSIGNED_INT,
-                       nullptr);
-      gl_.BindVertexArray(0);
-    }
-    gl_.Finish();
-    readback_.resize(static_cast<std::size_t>(call.width) * call.height * 4);
-    gl_.ReadPixels(0, 0, call.width, call.height, GL_RGBA, GL_FLOAT, readback_.data());
+  if (!diagnostics.has_errors() && mesh->index_count > 0) {
+    gl_.BindVertexArray(mesh->vao);
+    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->index_count), GL_UNSIGNED_INT,
+                     nullptr);
+    gl_.BindVertexArray(0);
   }
 
   // Units left bound would be sampled by the next scene's unset samplers.
@@ -997,8 +1022,65 @@ Result<Image> GlBackend::draw(ProgramId program_id, const DrawCall& call) {
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     gl_.BindSampler(unit, 0);
   }
+  for (std::size_t i = 0; i < call.targets.size(); ++i) {
+    const auto unit = static_cast<GLuint>(call.targets[i].unit);
+    gl_.ActiveTexture(GL_TEXTURE0 + unit);
+    gl_.BindTexture(target_binding(*sampled[i]), 0);
+    gl_.BindSampler(unit, 0);
+  }
+  if (!target_samplers.empty()) {
+    gl_.DeleteSamplers(static_cast<GLsizei>(target_samplers.size()), target_samplers.data());
+  }
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.UseProgram(0);
+  return diagnostics;
+}
+
+Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, ProgramId program_id,
+                                     const DrawCall& call) {
+  if (!make_current())
+    return single_error({}, 0, "making the " + info_.name + " context current failed");
+  drain_errors("an earlier call");  // already reported there
+  ++tick_;
+
+  Diagnostics diagnostics;
+  Program* program = program_of(program_id, diagnostics);
+  diagnostics.append(check_size(call.width, call.height));
+  for (const RenderPass& pass : passes) {
+    program_of(pass.program, diagnostics);
+    diagnostics.append(check_pass(pass));
+  }
+  if (diagnostics.has_errors()) return diagnostics;
+
+  // The targets live for this render only; deleted however it ends.
+  std::vector<LiveTarget> targets;
+  struct Release {
+    GlBackend& backend;
+    std::vector<LiveTarget>& targets;
+    ~Release() {
+      for (LiveTarget& t : targets) backend.delete_target(t);
+    }
+  } release{*this, targets};
+
+  for (const RenderPass& pass : passes) {
+    diagnostics.append(draw_pass(pass, targets));
+    if (diagnostics.has_errors()) return diagnostics;
+  }
+
+  diagnostics.append(ensure_target(call.width, call.height));
+  if (diagnostics.has_errors()) return diagnostics;
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  gl_.Viewport(0, 0, call.width, call.height);
+  gl_.ClearColor(call.clear_color.r, call.clear_color.g, call.clear_color.b, 1.0f);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  diagnostics.append(draw_call(*program, call, targets));
+  const bool drawn = !diagnostics.has_errors();
+  if (drawn) {
+    gl_.Finish();
+    readback_.resize(static_cast<std::size_t>(call.width) * call.height * 4);
+    gl_.ReadPixels(0, 0, call.width, call.height, GL_RGBA, GL_FLOAT, readback_.data());
+  }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   diagnostics.append(drain_errors("drawing"));
   if (diagnostics.has_errors()) return diagnostics;

@@ -26,6 +26,7 @@ class GlBackend final : public Backend {
     int mipmap_generations = 0;  // mip chains computed and uploaded
     int target_allocations = 0;  // colour and depth storage (re)allocated
     int draws = 0;
+    int pass_draws = 0;      // calls of render passes, each cube face one
     int program_links = 0;   // programs compiled and linked by the driver
     int program_reuses = 0;  // builds answered with an already linked program
   };
@@ -46,6 +47,8 @@ class GlBackend final : public Backend {
                                   const ProgramBindings& bindings) override;
   void release_program(ProgramId program) override;
   Result<Image> draw(ProgramId program, const DrawCall& call) override;
+  Result<Image> draw_passes(const std::vector<RenderPass>& passes, ProgramId program,
+                            const DrawCall& call) override;
 
   const Stats& stats() const { return stats_; }
 
@@ -91,11 +94,34 @@ class GlBackend final : public Backend {
     std::uint64_t last_used = 0;
   };
 
+  // A render pass's target while its render lasts (gl_passes.cpp).
+  struct LiveTarget {
+    std::string name;
+    PassTarget::Kind kind = PassTarget::Kind::colour;
+    GLuint texture = 0;
+    GLuint framebuffer = 0;
+    GLuint depth_buffer = 0;  // colour and cube targets: the depth they test against
+  };
+
   GlBackend() = default;
 
   bool make_current();
   Diagnostics drain_errors(const std::string& what);
   Diagnostics ensure_target(int width, int height);
+  Diagnostics check_size(int width, int height) const;
+  Program* program_of(ProgramId id, Diagnostics& diagnostics);
+  // Sets up and issues one call into the bound framebuffer, which the caller
+  // has cleared; `targets` are what the call's target samplers may read.
+  Diagnostics draw_call(Program& program, const DrawCall& call,
+                        const std::vector<LiveTarget>& targets);
+  // Render passes (gl_passes.cpp): checked before anything is drawn, then
+  // each drawn into a new target appended to `targets`.
+  Diagnostics check_pass(const RenderPass& pass) const;
+  Diagnostics draw_pass(const RenderPass& pass, std::vector<LiveTarget>& targets);
+  Diagnostics create_target(const PassTarget& target, LiveTarget& out);
+  void delete_target(LiveTarget& target);
+  void configure_target_sampler(GLuint sampler, const TargetSampler& how);
+  static GLenum target_binding(const LiveTarget& target);
   MeshEntry* upload_mesh(const Mesh& mesh, const std::vector<VertexStream>& streams,
                          Diagnostics& diagnostics);
   // Level 0 is uploaded once per content and format; the mipmap levels

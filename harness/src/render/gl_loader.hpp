@@ -27,6 +27,7 @@ namespace sg::gl {
   X(decltype(&::glDeleteTextures), DeleteTextures)             \
   X(decltype(&::glDepthFunc), DepthFunc)                       \
   X(decltype(&::glDisable), Disable)                           \
+  X(decltype(&::glDrawBuffer), DrawBuffer)                     \
   X(decltype(&::glDrawElements), DrawElements)                 \
   X(decltype(&::glEnable), Enable)                             \
   X(decltype(&::glFinish), Finish)                             \
@@ -36,6 +37,7 @@ namespace sg::gl {
   X(decltype(&::glGetIntegerv), GetIntegerv)                   \
   X(decltype(&::glGetString), GetString)                       \
   X(decltype(&::glPixelStorei), PixelStorei)                   \
+  X(decltype(&::glReadBuffer), ReadBuffer)                     \
   X(decltype(&::glReadPixels), ReadPixels)                     \
   X(decltype(&::glTexImage2D), TexImage2D)                     \
   X(decltype(&::glTexParameteri), TexParameteri)               \
@@ -64,6 +66,8 @@ namespace sg::gl {
   X(PFNGLDETACHSHADERPROC, DetachShader)                       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)       \
+  X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                   \
   X(PFNGLGENBUFFERSPROC, GenBuffers)                           \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)               \

@@ -838,6 +838,166 @@ TEST_P(BackendTest, AnotherDriverAfterTheFirstContextIsAClearError) {
       << other.diagnostics().to_string();
 }
 
+// Render passes: a target drawn first, then sampled by the last draw.
+
+// Draws uColor into the pass's target, as it is (values above 1 included).
+const char* kFillFragment = R"(#version 330 core
+uniform vec4 uColor;
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = uColor; }
+)";
+
+// The last draw: a quarter of what the pass's target holds at vTexCoord.
+const char* kQuarterFragment = R"(#version 330 core
+in vec2 vTexCoord;
+uniform sampler2D uTarget;
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = vec4(texture(uTarget, vTexCoord).rgb / 4.0, 1.0); }
+)";
+
+RenderPass fill_pass(ProgramId program, const Mesh& mesh, PassTarget::Format format,
+                     glm::vec4 colour) {
+  RenderPass pass;
+  pass.program = program;
+  pass.target.name = "hdr";
+  pass.target.format = format;
+  pass.target.width = pass.target.height = 16;
+  DrawCall call;
+  call.mesh = &mesh;
+  call.uniforms = {{"uColor", colour}};
+  pass.calls.push_back(call);
+  return pass;
+}
+
+TEST_P(BackendTest, FloatTargetsKeepWhatAnEightBitTargetClamps) {
+  const ProgramId fill = build(kFillFragment);
+  const ProgramId quarter = build(kQuarterFragment);
+  const Mesh quad = full_screen_quad();
+  DrawCall last;
+  last.mesh = &quad;
+  last.width = last.height = 8;
+  last.uniforms = {{"uTarget", 0}};
+  last.targets = {{0, "hdr"}};
+  const glm::vec4 bright(3.0f, 0.5f, 0.25f, 1.0f);
+  for (auto format : {PassTarget::Format::rgba16f, PassTarget::Format::rgba32f}) {
+    auto image = backend_->draw_passes({fill_pass(fill, quad, format, bright)}, quarter, last);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    EXPECT_TRUE(same_color(*image, 4, 4, {0.75f, 0.125f, 0.0625f}, 1e-3f)) << color_at(*image, 4, 4);
+  }
+  auto clamped =
+      backend_->draw_passes({fill_pass(fill, quad, PassTarget::Format::rgba8, bright)}, quarter, last);
+  ASSERT_TRUE(clamped.ok()) << clamped.diagnostics().to_string();
+  EXPECT_TRUE(same_color(*clamped, 4, 4, {0.25f, 0.125f, 0.0625f}, 2e-3f)) << color_at(*clamped, 4, 4);
+  // The targets live for one render: a draw without the pass cannot sample it.
+  const Result<Image> without = backend_->draw(quarter, last);
+  ASSERT_FALSE(without.ok());
+  EXPECT_NE(without.diagnostics().to_string().find("samples target 'hdr', which no earlier pass"),
+            std::string::npos)
+      << without.diagnostics().to_string();
+  EXPECT_GE(backend_->stats().pass_draws, 3);
+  backend_->release_program(fill);
+  backend_->release_program(quarter);
+}
+
+TEST_P(BackendTest, ADepthTargetIsReadAsDepthAndComparedBySampler2DShadow) {
+  const ProgramId depth_only = build(kFlatFragment);
+  // The left half of the target at NDC depth 0.2 (window depth 0.6), the
+  // right half left at the cleared 1.
+  Mesh left;
+  left.vertices = {vertex(-1, -1, 0.2f), vertex(0, -1, 0.2f), vertex(0, 1, 0.2f),
+                   vertex(-1, 1, 0.2f)};
+  left.indices = {0, 1, 2, 0, 2, 3};
+  RenderPass pass;
+  pass.program = depth_only;
+  pass.target.name = "shadow";
+  pass.target.kind = PassTarget::Kind::depth;
+  pass.target.width = pass.target.height = 32;
+  DrawCall into;
+  into.mesh = &left;
+  into.uniforms = {{"uColor", glm::vec3(1.0f)}};
+  pass.calls.push_back(into);
+
+  const ProgramId read = build(R"(#version 330 core
+in vec2 vTexCoord;
+uniform sampler2D uDepth;
+uniform sampler2DShadow uShadow;
+layout(location = 0) out vec4 fragColor;
+void main() {
+  fragColor = vec4(texture(uDepth, vTexCoord).r, texture(uShadow, vec3(vTexCoord, 0.7)), 0.0, 1.0);
+})");
+  const Mesh quad = full_screen_quad();
+  DrawCall last;
+  last.mesh = &quad;
+  last.width = last.height = 16;
+  last.uniforms = {{"uDepth", 0}, {"uShadow", 1}};
+  TargetSampler plain{0, "shadow", TargetSampler::Filter::nearest};
+  TargetSampler compared{1, "shadow", TargetSampler::Filter::nearest};
+  compared.compare = true;
+  last.targets = {plain, compared};
+  auto image = backend_->draw_passes({pass}, read, last);
+  ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+  // 0.7 <= 0.6 fails on the left (in shadow), 0.7 <= 1 holds on the right.
+  EXPECT_TRUE(same_color(*image, 3, 8, {0.6f, 0.0f, 0.0f}, 2e-3f)) << color_at(*image, 3, 8);
+  EXPECT_TRUE(same_color(*image, 12, 8, {1.0f, 1.0f, 0.0f}, 2e-3f)) << color_at(*image, 12, 8);
+  // Comparison asks for a depth target.
+  RenderPass colour = fill_pass(depth_only, quad, PassTarget::Format::rgba8, glm::vec4(1.0f));
+  colour.target.name = "shadow";
+  colour.calls[0].uniforms = {{"uColor", glm::vec3(1.0f)}};
+  const Result<Image> refused = backend_->draw_passes({colour}, read, last);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.diagnostics().to_string().find("holds no depth to compare with"),
+            std::string::npos)
+      << refused.diagnostics().to_string();
+  backend_->release_program(depth_only);
+  backend_->release_program(read);
+}
+
+TEST_P(BackendTest, TheSixFacesOfACubeTargetLieInGlsOrder) {
+  const ProgramId fill = build(kFillFragment);
+  const Mesh quad = full_screen_quad();
+  RenderPass pass;
+  pass.program = fill;
+  pass.target.name = "sky";
+  pass.target.kind = PassTarget::Kind::cube;
+  pass.target.width = 8;
+  const glm::vec4 colours[6] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1},
+                                {1, 1, 0, 1}, {0, 1, 1, 1}, {1, 0, 1, 1}};
+  for (const glm::vec4& c : colours) {
+    DrawCall face;
+    face.mesh = &quad;
+    face.uniforms = {{"uColor", c}};
+    pass.calls.push_back(face);
+  }
+  const ProgramId look = build(R"(#version 330 core
+uniform samplerCube uSky;
+uniform vec3 uDirection;
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = vec4(texture(uSky, uDirection).rgb, 1.0); }
+)");
+  const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int face = 0; face < 6; ++face) {
+    DrawCall last;
+    last.mesh = &quad;
+    last.width = last.height = 4;
+    last.uniforms = {{"uSky", 0}, {"uDirection", axes[face]}};
+    last.targets = {{0, "sky"}};
+    auto image = backend_->draw_passes({pass}, look, last);
+    ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+    EXPECT_TRUE(same_color(*image, 2, 2, glm::vec3(colours[face]), 1e-3f))
+        << "face " << face << ": " << color_at(*image, 2, 2);
+  }
+  // Six calls or none: a cube with one face drawn is refused.
+  pass.calls.resize(1);
+  DrawCall last;
+  last.mesh = &quad;
+  const Result<Image> refused = backend_->draw_passes({pass}, look, last);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.diagnostics().to_string().find("its cube target takes 6"), std::string::npos)
+      << refused.diagnostics().to_string();
+  backend_->release_program(fill);
+  backend_->release_program(look);
+}
+
 // Tests that make their own backends (no shared one).
 class ApiTest : public testing::TestWithParam<std::string> {
  protected:
