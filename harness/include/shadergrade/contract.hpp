@@ -34,13 +34,43 @@ std::map<std::string, MadeTexture> make_textures(const TextureSettings& settings
 std::vector<TextureBinding> texture_bindings(const TextureSettings& settings,
                                              const std::map<std::string, MadeTexture>& made);
 
-// Every uniform's value for `scene`. Samplers get their texture's unit.
-// Fails only for a scene the loader did not check (a value missing or of
-// the wrong size), naming the uniform.
+// What uniforms may take of a render pass's camera (pass.<name>.<value>).
+struct PassView {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::vec3 eye{0.0f};
+};
+using PassViews = std::map<std::string, PassView>;  // by pass name
+
+// Every uniform's value for `scene`. Samplers get their texture's unit; the
+// values of passes not in `passes` are identities and zeros. Fails only for
+// a scene the loader did not check (a value missing or of the wrong size),
+// naming the uniform.
 Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
                                                const TextureSettings& settings,
                                                const SceneSpec& scene,
-                                               const std::map<std::string, MadeTexture>& made);
+                                               const std::map<std::string, MadeTexture>& made,
+                                               const PassViews& passes = {});
+
+// The scene as render pass `pass` draws it: the pass's camera (its eye and
+// target taken from the scene's values where it names them), its target's
+// size and clear colour. A cube's `face` (0 to 5) turns the camera to look
+// along +X, -X, +Y, -Y, +Z or -Z, 90 degrees wide, as GL's cube faces lie.
+SceneSpec pass_scene(const Contract& contract, const PassSpec& pass, const SceneSpec& scene,
+                     int face = -1);
+PassView pass_view(const SceneSpec& pass_scene);
+
+// The target `pass` draws into; with a mip chain where a sampler of
+// `settings` reads it trilinearly.
+PassTarget pass_target(const PassSpec& pass, const TextureSettings& settings);
+
+// The samplers of `settings` that read the targets of the passes `drawn`.
+std::vector<TargetSampler> target_samplers(const TextureSettings& settings,
+                                           const std::vector<std::string>& drawn);
+
+// One triangle that covers the clip-space square, uv 0 to 1 across it: what
+// a full-screen pass draws.
+const Mesh& fullscreen_triangle();
 
 // The attributes' vertex streams.
 std::vector<VertexStream> vertex_streams(const Contract& contract);

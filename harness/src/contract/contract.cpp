@@ -1,5 +1,6 @@
 #include "shadergrade/contract.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <utility>
@@ -74,6 +75,11 @@ glm::mat4 view_matrix(const SceneSpec& scene) {
 
 glm::mat4 projection_matrix(const SceneSpec& scene) {
   const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+  if (scene.camera.ortho_height > 0.0f) {
+    const float h = scene.camera.ortho_height / 2.0f;
+    return glm::ortho(-h * aspect, h * aspect, -h, h, scene.camera.near_plane,
+                      scene.camera.far_plane);
+  }
   return glm::perspective(glm::radians(scene.camera.fov_degrees), aspect, scene.camera.near_plane,
                           scene.camera.far_plane);
 }
@@ -135,7 +141,8 @@ std::vector<TextureBinding> texture_bindings(const TextureSettings& settings,
 Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
                                                const TextureSettings& settings,
                                                const SceneSpec& scene,
-                                               const std::map<std::string, MadeTexture>& made) {
+                                               const std::map<std::string, MadeTexture>& made,
+                                               const PassViews& passes) {
   std::vector<Uniform> out;
   Diagnostics diagnostics;
   const SceneMatrices matrices(scene);
@@ -167,6 +174,15 @@ Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
         out.push_back({u.name, recipe ? recipe->unit : 0});
         break;
       }
+      case UniformSource::Kind::pass_value: {
+        auto it = passes.find(source.texture);
+        const PassView view = it != passes.end() ? it->second : PassView{};
+        if (source.path == "view") out.push_back({u.name, view.view});
+        if (source.path == "projection") out.push_back({u.name, view.projection});
+        if (source.path == "view_projection") out.push_back({u.name, view.projection * view.view});
+        if (source.path == "eye") out.push_back({u.name, view.eye});
+        break;
+      }
       case UniformSource::Kind::texture_value: {
         auto texture = made.find(source.texture);
         float value = 1.0f;
@@ -181,6 +197,113 @@ Result<std::vector<Uniform>> contract_uniforms(const Contract& contract,
   }
   if (diagnostics.has_errors()) return diagnostics;
   return out;
+}
+
+namespace {
+
+// A pass camera's point: a scene value (or its uniform's default), the
+// scene camera's, or the fixed one.
+glm::vec3 point_of(const Contract& contract, const SceneSpec& scene, const std::string& path,
+                   glm::vec3 fixed) {
+  if (path.empty()) return fixed;
+  if (path == "camera.position") return scene.camera.eye;
+  if (path == "camera.target") return scene.camera.target;
+  glm::vec3 fallback = fixed;
+  if (const ContractUniform* u = contract.uniform_from(path);
+      u && u->source.has_default && u->source.numbers.size() == 3) {
+    const auto& n = u->source.numbers;
+    fallback = glm::vec3(static_cast<float>(n[0]), static_cast<float>(n[1]),
+                         static_cast<float>(n[2]));
+  }
+  return scene.vec3_value(path, fallback);
+}
+
+}  // namespace
+
+SceneSpec pass_scene(const Contract& contract, const PassSpec& pass, const SceneSpec& scene,
+                     int face) {
+  SceneSpec out = scene;
+  out.width = pass.width;
+  out.height = pass.target == "cube" ? pass.width : pass.height;
+  out.background = pass.clear_color;
+  if (!pass.own_camera) return out;
+  const PassCamera& c = pass.camera;
+  CameraSpec& camera = out.camera;
+  camera.eye = point_of(contract, scene, c.eye_path, c.eye);
+  camera.target = point_of(contract, scene, c.target_path, c.target);
+  camera.up = c.up;
+  camera.fov_degrees = c.fov_degrees;
+  camera.ortho_height = c.ortho_height;
+  camera.near_plane = c.near_plane;
+  camera.far_plane = c.far_plane;
+  if (face >= 0 && face < 6) {
+    // GL's cube faces: each seen from the centre with these up vectors, so
+    // that a direction's texel lands where samplerCube looks it up.
+    static const glm::vec3 kAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::vec3 kUps[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                      {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    camera.target = camera.eye + kAxes[face];
+    camera.up = kUps[face];
+    camera.fov_degrees = 90.0f;
+    camera.ortho_height = 0.0f;
+  }
+  return out;
+}
+
+PassView pass_view(const SceneSpec& scene) {
+  return {view_matrix(scene), projection_matrix(scene), scene.camera.eye};
+}
+
+PassTarget pass_target(const PassSpec& pass, const TextureSettings& settings) {
+  PassTarget target;
+  target.name = pass.name;
+  target.kind = pass.target == "depth"  ? PassTarget::Kind::depth
+                : pass.target == "cube" ? PassTarget::Kind::cube
+                                        : PassTarget::Kind::colour;
+  target.format = pass.format == "rgba16f"   ? PassTarget::Format::rgba16f
+                  : pass.format == "rgba32f" ? PassTarget::Format::rgba32f
+                                             : PassTarget::Format::rgba8;
+  target.width = pass.width;
+  target.height = pass.height;
+  for (const TextureRecipe& recipe : settings.recipes) {
+    if (recipe.pass == pass.name && recipe.mipmaps) target.mipmaps = true;
+  }
+  return target;
+}
+
+std::vector<TargetSampler> target_samplers(const TextureSettings& settings,
+                                           const std::vector<std::string>& drawn) {
+  std::vector<TargetSampler> out;
+  for (const TextureRecipe& recipe : settings.recipes) {
+    if (recipe.pass.empty() ||
+        std::find(drawn.begin(), drawn.end(), recipe.pass) == drawn.end()) {
+      continue;
+    }
+    TargetSampler sampler;
+    sampler.unit = recipe.unit;
+    sampler.target = recipe.pass;
+    sampler.filter = recipe.nearest   ? TargetSampler::Filter::nearest
+                     : recipe.mipmaps ? TargetSampler::Filter::trilinear
+                                      : TargetSampler::Filter::bilinear;
+    sampler.repeat = recipe.repeat;
+    sampler.compare = recipe.compare;
+    out.push_back(sampler);
+  }
+  return out;
+}
+
+const Mesh& fullscreen_triangle() {
+  static const Mesh mesh = [] {
+    Mesh m;
+    const glm::vec3 normal(0.0f, 0.0f, 1.0f);
+    m.vertices = {{{-1.0f, -1.0f, 0.0f}, normal, {0.0f, 0.0f}},
+                  {{3.0f, -1.0f, 0.0f}, normal, {2.0f, 0.0f}},
+                  {{-1.0f, 3.0f, 0.0f}, normal, {0.0f, 2.0f}}};
+    m.indices = {0, 1, 2};
+    return m;
+  }();
+  return mesh;
 }
 
 std::vector<VertexStream> vertex_streams(const Contract& contract) {

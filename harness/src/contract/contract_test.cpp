@@ -158,5 +158,170 @@ TEST(ContractUniforms, AValueTheLoaderDidNotCheckIsAnErrorNamingTheUniform) {
       << uniforms.diagnostics().to_string();
 }
 
+
+// Where GL's cube map lookup puts direction d on its major axis's face, as
+// the specification's table gives it: (s, t) in [0, 1]^2.
+glm::vec2 cube_lookup(int face, glm::vec3 d) {
+  float sc = 0, tc = 0, ma = 1;
+  switch (face) {
+    case 0: sc = -d.z; tc = -d.y; ma = d.x; break;
+    case 1: sc = d.z;  tc = -d.y; ma = -d.x; break;
+    case 2: sc = d.x;  tc = d.z;  ma = d.y; break;
+    case 3: sc = d.x;  tc = -d.z; ma = -d.y; break;
+    case 4: sc = d.x;  tc = -d.y; ma = d.z; break;
+    default: sc = -d.x; tc = -d.y; ma = -d.z; break;
+  }
+  return {(sc / ma + 1.0f) / 2.0f, (tc / ma + 1.0f) / 2.0f};
+}
+
+TEST(ContractPasses, ACubeFaceDrawsEachDirectionWhereSamplerCubeLooksItUp) {
+  const SheetSpec s = sheet();
+  PassSpec sky;
+  sky.name = "sky";
+  sky.target = "cube";
+  sky.width = sky.height = 64;
+  sky.own_camera = true;
+  sky.camera.eye = {0.5f, 1.0f, -2.0f};
+  const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int face = 0; face < 6; ++face) {
+    const SceneSpec view = pass_scene(s.contract, sky, s.scenes.front(), face);
+    EXPECT_EQ(view.width, 64);
+    EXPECT_EQ(view.height, 64);
+    const PassView v = pass_view(view);
+    // Off-axis directions, each inside the face's 90-degree frustum.
+    for (glm::vec2 off : {glm::vec2(0.3f, -0.6f), glm::vec2(-0.8f, 0.1f), glm::vec2(0.5f, 0.5f)}) {
+      glm::vec3 d = axes[face];
+      const int a = face / 2, b = (a + 1) % 3, c = (a + 2) % 3;
+      d[b] = off.x;
+      d[c] = off.y;
+      const glm::vec4 clip = v.projection * v.view * glm::vec4(sky.camera.eye + d, 1.0f);
+      // The window position of the texel the face's pixel lands in, row 0
+      // at the bottom as GL's texture rows are.
+      const glm::vec2 window = (glm::vec2(clip) / clip.w + 1.0f) / 2.0f;
+      const glm::vec2 expected = cube_lookup(face, d);
+      EXPECT_NEAR(window.x, expected.x, 1e-5) << "face " << face;
+      EXPECT_NEAR(window.y, expected.y, 1e-5) << "face " << face;
+    }
+  }
+}
+
+TEST(ContractPasses, APassLooksFromASceneValueOrItsDefaultAndGivesItsMatrices) {
+  SheetSpec s = sheet();
+  PassSpec shadow;
+  shadow.name = "shadow";
+  shadow.target = "depth";
+  shadow.width = 256;
+  shadow.height = 128;
+  shadow.own_camera = true;
+  shadow.camera.eye_path = "light.position";
+  shadow.camera.target = {0, 0, 0};
+  shadow.camera.ortho_height = 4.0f;
+  shadow.camera.near_plane = 1.0f;
+  shadow.camera.far_plane = 9.0f;
+  const SceneSpec& scene = s.scenes.front();
+  // The scene gives no light.position: the uniform's default [2, 2, 2].
+  SceneSpec view = pass_scene(s.contract, shadow, scene);
+  EXPECT_EQ(view.camera.eye, glm::vec3(2, 2, 2));
+  EXPECT_EQ(view.width, 256);
+  EXPECT_EQ(view.height, 128);
+  SceneSpec lit = scene;
+  lit.set_value("light.position", {0, 5, 0.001f});
+  view = pass_scene(s.contract, shadow, lit);
+  EXPECT_EQ(view.camera.eye, glm::vec3(0, 5, 0.001f));
+  // Orthographic, 4 high and (at 2:1) 8 wide, depth from near to far.
+  const PassView v = pass_view(view);
+  EXPECT_EQ(v.projection, glm::ortho(-4.0f, 4.0f, -2.0f, 2.0f, 1.0f, 9.0f));
+  EXPECT_EQ(v.eye, glm::vec3(0, 5, 0.001f));
+
+  // A pass without a camera of its own sees the scene's, at its target's size.
+  PassSpec post;
+  post.name = "post";
+  post.width = post.height = 32;
+  post.clear_color = {0.5f, 0, 0};
+  view = pass_scene(s.contract, post, scene);
+  EXPECT_EQ(view.camera.eye, scene.camera.eye);
+  EXPECT_EQ(view.width, 32);
+  EXPECT_EQ(view.background, glm::vec3(0.5f, 0, 0));
+}
+
+TEST(ContractPasses, PassValuesAndTargetSamplersComeFromTheDrawnPasses) {
+  SheetSpec s = sheet();
+  ContractUniform vp{"LightVP", "mat4", 0, {}};
+  vp.source.kind = UniformSource::Kind::pass_value;
+  vp.source.texture = "shadow";
+  vp.source.path = "view_projection";
+  ContractUniform eye{"SkyEye", "vec3", 0, {}};
+  eye.source.kind = UniformSource::Kind::pass_value;
+  eye.source.texture = "sky";
+  eye.source.path = "eye";
+  ContractUniform sampler{"Shadow", "sampler2DShadow", 0, {}};
+  sampler.source.kind = UniformSource::Kind::texture;
+  sampler.source.texture = "Shadow";
+  s.contract.uniforms.push_back(vp);
+  s.contract.uniforms.push_back(eye);
+  s.contract.uniforms.push_back(sampler);
+  TextureRecipe depth;
+  depth.sampler = "Shadow";
+  depth.unit = 3;
+  depth.pass = "shadow";
+  depth.compare = true;
+  depth.mipmaps = false;
+  TextureRecipe sky;
+  sky.sampler = "Sky";
+  sky.unit = 4;
+  sky.pass = "sky";
+  sky.mipmaps = true;
+  s.textures.recipes.push_back(depth);
+  s.textures.recipes.push_back(sky);
+
+  PassViews views;
+  views["shadow"].view = glm::translate(glm::mat4(1.0f), {0, 0, -5});
+  views["shadow"].projection = glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, 1.0f, 9.0f);
+  auto uniforms = contract_uniforms(s.contract, s.textures, s.scenes.front(), {}, views);
+  ASSERT_TRUE(uniforms.ok()) << uniforms.diagnostics().to_string();
+  EXPECT_EQ(std::get<glm::mat4>(find(*uniforms, "LightVP").value),
+            views["shadow"].projection * views["shadow"].view);
+  // A pass this render does not draw gives zeros.
+  EXPECT_EQ(std::get<glm::vec3>(find(*uniforms, "SkyEye").value), glm::vec3(0.0f));
+  EXPECT_EQ(std::get<int>(find(*uniforms, "Shadow").value), 3);
+
+  // Only the drawn passes' samplers, none of the image textures.
+  const auto samplers = target_samplers(s.textures, {"shadow"});
+  ASSERT_EQ(samplers.size(), 1u);
+  EXPECT_EQ(samplers[0].unit, 3);
+  EXPECT_EQ(samplers[0].target, "shadow");
+  EXPECT_TRUE(samplers[0].compare);
+  EXPECT_EQ(samplers[0].filter, TargetSampler::Filter::bilinear);
+  EXPECT_EQ(target_samplers(s.textures, {"shadow", "sky"}).size(), 2u);
+  EXPECT_TRUE(texture_bindings(s.textures, make_textures(s.textures, {{"bumps", bumps()}})).size() ==
+              3u);
+
+  PassSpec cube;
+  cube.name = "sky";
+  cube.target = "cube";
+  cube.width = 16;
+  const PassTarget target = pass_target(cube, s.textures);
+  EXPECT_EQ(target.kind, PassTarget::Kind::cube);
+  EXPECT_TRUE(target.mipmaps);  // a sampler reads it trilinearly
+  PassSpec shadow;
+  shadow.name = "shadow";
+  shadow.target = "depth";
+  EXPECT_FALSE(pass_target(shadow, s.textures).mipmaps);
+  EXPECT_EQ(pass_target(shadow, s.textures).kind, PassTarget::Kind::depth);
+}
+
+TEST(ContractPasses, TheFullScreenTriangleCoversClipSpaceWithUvZeroToOne) {
+  const Mesh& m = fullscreen_triangle();
+  ASSERT_EQ(m.indices.size(), 3u);
+  // Its corners (-1,-1), (3,-1), (-1,3) hold the square [-1,1]^2, where uv
+  // is (x + 1) / 2, (y + 1) / 2.
+  for (const Vertex& v : m.vertices) {
+    EXPECT_FLOAT_EQ(v.uv.x, (v.position.x + 1.0f) / 2.0f);
+    EXPECT_FLOAT_EQ(v.uv.y, (v.position.y + 1.0f) / 2.0f);
+  }
+  EXPECT_EQ(m.vertices[1].position, glm::vec3(3, -1, 0));
+  EXPECT_EQ(m.vertices[2].position, glm::vec3(-1, 3, 0));
+}
+
 }  // namespace
 }  // namespace sg
