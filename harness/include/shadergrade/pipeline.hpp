@@ -261,7 +261,14 @@ class Grader {
   const DerivedTextures& derived(const PreparedScene& scene, const TextureSettings& settings);
   Result<ProgramId> build(const TaskSpec& task, const std::filesystem::path& dir,
                           Diagnostics& diagnostics);
-  Result<Image> draw(ProgramId program, const SceneSpec& scene, const TextureSettings& textures);
+  // Draws the task's passes, then `program` over them: the one path every
+  // render of a task takes.
+  Result<Image> draw(const TaskSpec& task, ProgramId program, const SceneSpec& scene,
+                     const TextureSettings& textures);
+  // The program of a sheet's render pass, built once (a failure, too, is
+  // kept); build_passes builds those of a task.
+  Result<ProgramId> pass_program(const PassSpec& pass);
+  Diagnostics build_passes(const TaskSpec& task);
   // Where an image of a task's solution (the reference, or a known mistake)
   // comes from, and how messages name it.
   struct Solution {
@@ -294,6 +301,8 @@ class Grader {
   std::map<std::string, std::unique_ptr<PreparedScene>> scenes_;
   std::map<std::string, ReferenceImage> images_;  // references and mistakes, by Solution::memo
   std::map<std::string, ProgramId> solution_programs_;  // by task and shader folder
+  std::map<std::string, ProgramId> pass_programs_;      // by pass name
+  std::map<std::string, Diagnostics> pass_failures_;    // passes that did not build
   std::optional<nlohmann::json> baked_manifest_;
   std::optional<BackendInfo> assumed_backend_;
   bool offline_ = false;  // while preloading: nothing may be rendered

@@ -211,5 +211,73 @@ TEST_F(FakeGrader, AViewTheSheetDoesNotHoldIsDrawnAfreshAndNeverCached) {
   EXPECT_EQ(files_in_cache(), 1);
 }
 
+// A sheet whose task draws over a render pass of the sheet's own.
+class FakeGraderWithAPass : public FakeGrader {
+ protected:
+  void SetUp() override {
+    FakeGrader::SetUp();
+    std::string text = kSheet;
+    const std::string interface = "[interface]";
+    text.insert(text.find(interface),
+                "[pass.shadow]\nvertex = \"passes/depth.vert\"\nfragment = \"passes/depth.frag\"\n"
+                "target = \"depth\"\nsize = 64\n"
+                "camera = { eye = [0, 5, 0], target = [0, 0, 0], up = [0, 0, -1], ortho = 4 }\n\n");
+    const std::string last_uniform = "  { name = \"uTint\", type = \"vec3\", source = \"tint\" },\n";
+    text.insert(text.find(last_uniform) + last_uniform.size(),
+                "  { name = \"uLight\", type = \"mat4\", source = \"pass.shadow.view_projection\" },\n"
+                "  { name = \"uShadow\", type = \"sampler2DShadow\", texture = { pass = \"shadow\" } },\n");
+    text += "passes = [\"shadow\"]\n";
+    write(dir_ / "sheet.toml", text);
+    write(dir_ / "passes/depth.vert", kVertex);
+    write(dir_ / "passes/depth.frag", "#version 330 core\nvoid main() {}\n");
+  }
+};
+
+TEST_F(FakeGraderWithAPass, ThePassIsDrawnBeforeEveryRenderAndBuiltOnce) {
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts);
+  const TaskSpec& task = g->sheet().tasks[0];
+  ASSERT_EQ(task.passes, std::vector<std::string>{"shadow"});
+  TaskResult own = g->run_task(task, dir_ / "reference");
+  EXPECT_EQ(own.verdict, Verdict::pass) << own.diagnostics.to_string();
+  EXPECT_EQ(counts->draws, 4);
+  EXPECT_EQ(counts->pass_draws, 4);
+  TaskResult other = g->run_task(task, dir_ / "student");
+  EXPECT_EQ(other.verdict, Verdict::fail);
+  EXPECT_EQ(counts->pass_draws, 6);
+  // Each submission's program, the reference's as the solution, and the
+  // pass's once for all.
+  EXPECT_EQ(counts->programs_built, 4);
+}
+
+TEST_F(FakeGraderWithAPass, EditingAPassShaderDrawsTheReferencesAnew) {
+  (void)grader(std::make_shared<FakeBackendCounts>(), /*cache=*/true)
+      ->run_task(sheet().tasks[0], dir_ / "student");
+  {
+    auto g = grader(std::make_shared<FakeBackendCounts>(), /*cache=*/true);
+    TaskResult again = g->run_task(g->sheet().tasks[0], dir_ / "student");
+    EXPECT_EQ(again.scenes[0].reference_origin, "cached");
+  }
+  write(dir_ / "passes/depth.frag", "#version 330 core\nvoid main() { gl_FragDepth = 0.5; }\n");
+  auto g = grader(std::make_shared<FakeBackendCounts>(), /*cache=*/true);
+  TaskResult edited = g->run_task(g->sheet().tasks[0], dir_ / "student");
+  for (const auto& scene : edited.scenes) EXPECT_EQ(scene.reference_origin, "rendered");
+}
+
+TEST_F(FakeGraderWithAPass, APassThatCannotBeReadIsTheSheetsErrorSaidOnce) {
+  SheetSpec spec = sheet();
+  fs::remove(dir_ / "passes/depth.frag");
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts, /*cache=*/false, spec);
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "reference");
+  EXPECT_EQ(result.verdict, Verdict::error);
+  EXPECT_TRUE(result.reference_missing);
+  const std::string said = result.diagnostics.to_string();
+  EXPECT_NE(said.find("the sheet's pass 'shadow' does not build"), std::string::npos) << said;
+  EXPECT_EQ(said.find("does not build"), said.rfind("does not build")) << said;
+  EXPECT_EQ(counts->draws, 0);
+  ASSERT_EQ(result.scenes.size(), 2u);
+}
+
 }  // namespace
 }  // namespace sg

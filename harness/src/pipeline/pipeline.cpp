@@ -272,6 +272,7 @@ Grader::Grader(SheetSpec sheet, GraderOptions options)
 Grader::~Grader() {
   if (backend_) {
     for (const auto& [key, program] : solution_programs_) backend_->release_program(program);
+    for (const auto& [name, program] : pass_programs_) backend_->release_program(program);
   }
 }
 
@@ -436,6 +437,8 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
   }
   // The contract and the textures it makes decide what a render shows.
   hash_input += '\n' + sheet_.contract.canonical() + sheet_.textures.canonical();
+  for (const PassSpec& pass : sheet_.contract.passes)
+    hash_input += file_bytes(pass.vertex_file) + '\n' + file_bytes(pass.fragment_file);
   prepared->asset_hash = content_hash(hash_input);
   const PreparedScene* result = prepared.get();
   scenes_[key] = std::move(prepared);
@@ -485,24 +488,93 @@ const Grader::DerivedTextures& Grader::derived(const PreparedScene& scene,
   return *slot;
 }
 
-Result<Image> Grader::draw(ProgramId program, const SceneSpec& scene,
+Diagnostics Grader::build_passes(const TaskSpec& task) {
+  Diagnostics diagnostics;
+  for (const std::string& name : task.passes) {
+    if (const PassSpec* pass = sheet_.contract.find_pass(name)) {
+      auto program = pass_program(*pass);
+      if (!program) diagnostics.append(program.diagnostics());
+    }
+  }
+  return diagnostics;
+}
+
+Result<ProgramId> Grader::pass_program(const PassSpec& pass) {
+  if (auto it = pass_programs_.find(pass.name); it != pass_programs_.end()) return it->second;
+  if (auto it = pass_failures_.find(pass.name); it != pass_failures_.end()) return it->second;
+  auto b = backend();
+  if (!b) return b.diagnostics();
+  Diagnostics diagnostics;
+  auto vertex = read_shader(pass.vertex_file, ShaderStage::vertex, {});
+  auto fragment = read_shader(pass.fragment_file, ShaderStage::fragment, {});
+  diagnostics.append(vertex.diagnostics());
+  diagnostics.append(fragment.diagnostics());
+  if (vertex && fragment) {
+    auto program = (*b)->build_program(*vertex, *fragment, contract_bindings(sheet_.interface));
+    if (program) {
+      pass_programs_[pass.name] = *program;
+      return program;
+    }
+    diagnostics.append(program.diagnostics());
+  }
+  // The sheet's own shaders: no student can mend them.
+  Diagnostics out;
+  out.error(display_path(sheet_.file), pass.line,
+            "the sheet's pass '" + pass.name + "' does not build:");
+  out.append(diagnostics);
+  pass_failures_[pass.name] = out;
+  return out;
+}
+
+Result<Image> Grader::draw(const TaskSpec& task, ProgramId program, const SceneSpec& scene,
                            const TextureSettings& textures) {
   auto prepared = prepare(scene);
   if (!prepared) return prepared.diagnostics();
   auto b = backend();
   if (!b) return b.diagnostics();
   const DerivedTextures& made = derived(**prepared, textures);
-  auto uniforms = contract_uniforms(sheet_.contract, textures, scene, made.textures);
-  if (!uniforms) return uniforms.diagnostics();
-  DrawCall call;
-  call.mesh = &(*prepared)->mesh;
-  call.streams = vertex_streams(sheet_.contract);
-  call.uniforms = std::move(uniforms.value());
-  call.textures = texture_bindings(textures, made.textures);
-  call.width = scene.width;
-  call.height = scene.height;
-  call.clear_color = scene.background;
-  auto image = (*b)->draw(program, call);
+  const std::vector<VertexStream> streams = vertex_streams(sheet_.contract);
+  // One draw of the sheet's contract: the scene's mesh, or a full-screen
+  // triangle, seen as `view` says.
+  PassViews views;
+  std::vector<std::string> drawn;
+  auto call_for = [&](const SceneSpec& view, bool fullscreen) -> Result<DrawCall> {
+    auto uniforms = contract_uniforms(sheet_.contract, textures, view, made.textures, views);
+    if (!uniforms) return uniforms.diagnostics();
+    DrawCall call;
+    call.mesh = fullscreen ? &fullscreen_triangle() : &(*prepared)->mesh;
+    call.streams = streams;
+    call.uniforms = std::move(uniforms.value());
+    call.textures = texture_bindings(textures, made.textures);
+    call.targets = target_samplers(textures, drawn);
+    call.width = view.width;
+    call.height = view.height;
+    call.clear_color = view.background;
+    return call;
+  };
+  std::vector<RenderPass> passes;
+  for (const std::string& name : task.passes) {
+    const PassSpec* spec = sheet_.contract.find_pass(name);
+    if (!spec) continue;  // the loader refuses such a task
+    auto pass_program_id = pass_program(*spec);
+    if (!pass_program_id) return pass_program_id.diagnostics();
+    RenderPass pass;
+    pass.program = *pass_program_id;
+    pass.target = pass_target(*spec, textures);
+    const bool cube = spec->target == "cube";
+    for (int face = cube ? 0 : -1; face < (cube ? 6 : 0); ++face) {
+      auto call = call_for(pass_scene(sheet_.contract, *spec, scene, face), spec->fullscreen);
+      if (!call) return call.diagnostics();
+      pass.calls.push_back(std::move(call.value()));
+    }
+    views[name] = pass_view(pass_scene(sheet_.contract, *spec, scene));
+    drawn.push_back(name);
+    passes.push_back(std::move(pass));
+  }
+  auto call = call_for(scene, task.fullscreen);
+  if (!call) return call.diagnostics();
+  auto image = passes.empty() ? (*b)->draw(program, *call)
+                              : (*b)->draw_passes(passes, program, *call);
   // What an 8-bit display shows: the written PNGs then hold exactly what was
   // compared, so `shadergrade compare` on them reproduces the verdict.
   if (image) quantize_to_8bit(*image);
@@ -518,7 +590,7 @@ Result<Image> Grader::render(const TaskSpec& task, const SceneSpec& scene,
   set_activity("rendering scene '" + scene.id + "' of task '" + task.id + "'");
   Result<Image> image = [&] {
     Stopwatch watch(times_.render);
-    return draw(*program, scene, textures.value_or(sheet_.textures));
+    return draw(task, *program, scene, textures.value_or(sheet_.textures));
   }();
   (*backend())->release_program(*program);
   return image;
@@ -537,6 +609,12 @@ std::string Grader::render_key(const TaskSpec& task, const SceneSpec& scene,
                     fragment + '\n' + (prepared ? content_hash_of(scene, **prepared) : std::string());
   // A known mistake in the textures draws the same shaders differently.
   if (!(textures == sheet_.textures)) key += '\n' + textures.canonical();
+  // So do other passes before them, or a full-screen draw.
+  if (!task.passes.empty() || task.fullscreen) {
+    key += "\npasses";
+    for (const std::string& pass : task.passes) key += ' ' + pass;
+    if (task.fullscreen) key += " fullscreen";
+  }
   return task.id + "-" + scene.id + "-" + hex64(content_hash(key));
 }
 
@@ -663,7 +741,7 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
   }
   set_activity("rendering " + solution.name + " of task '" + task.id + "', scene '" + scene.id +
                "'");
-  auto image = draw(program, scene, solution.textures);
+  auto image = draw(task, program, scene, solution.textures);
   if (!image) return image.diagnostics();
   if (!cached.empty()) {
     fs::create_directories(options_.cache_dir, ec);
@@ -1198,8 +1276,17 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   result.title = task.title;
   result.max_points = task.points;
 
-  auto program = build(task, student_dir, result.diagnostics);
   const auto scenes = scenes_of(task);
+  // The sheet's passes first: a pass that does not build is the sheet's
+  // fault, said once, not once per scene, and no student's.
+  if (Diagnostics passes = build_passes(task); passes.has_errors()) {
+    result.diagnostics.append(passes);
+    result.reference_missing = true;
+    result.verdict = Verdict::error;
+    for (const SceneSpec* scene : scenes) result.scenes.push_back(unrendered(*scene));
+    return result;
+  }
+  auto program = build(task, student_dir, result.diagnostics);
   if (!program) {
     result.verdict = Verdict::error;
     for (const SceneSpec* scene : scenes) result.scenes.push_back(unrendered(*scene));
@@ -1216,7 +1303,7 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     set_activity("rendering scene '" + scene->id + "' of task '" + task.id + "'");
     Result<Image> image = [&] {
       Stopwatch watch(times_.render);
-      return draw(*program, *scene, sheet_.textures);
+      return draw(task, *program, *scene, sheet_.textures);
     }();
     auto reference_image = reference(task, *scene);
     set_activity("comparing scene '" + scene->id + "' of task '" + task.id + "'");
