@@ -85,10 +85,11 @@ sg_module(contract DEPS sg_spec sg_lean sg_render glm::glm)
 sg_module(pipeline DEPS sg_protocol sg_contract sg_spec sg_texture sg_lean sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)
 sg_module(report DEPS sg_pipeline nlohmann_json::nlohmann_json Threads::Threads)
 sg_module(calibrate DEPS sg_pipeline)
+sg_module(scaffold DEPS sg_core TEST_DEPS sg_spec)
 sg_module(batch DEPS sg_protocol sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(shadergrade_lib INTERFACE)
-target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_batch sg_pipeline sg_lean sg_uvspace sg_normalbake sg_stereo sg_preview)
+target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_scaffold sg_batch sg_pipeline sg_lean sg_uvspace sg_normalbake sg_stereo sg_preview)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(shadergrade ${cli_sources})
