@@ -152,5 +152,6 @@ Command add_view_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_normalmap_command(CLI::App& app);
 Command add_lean_command(CLI::App& app);
+Command add_new_sheet_command(CLI::App& app);
 
 }  // namespace sg::cli

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
       sg::cli::add_grade_command(app),    sg::cli::add_merge_command(app),
       sg::cli::add_kit_command(app),      sg::cli::add_view_command(app),
       sg::cli::add_validate_command(app), sg::cli::add_normalmap_command(app),
-      sg::cli::add_lean_command(app),
+      sg::cli::add_lean_command(app),     sg::cli::add_new_sheet_command(app),
   };
 
   if (argc == 1) {
