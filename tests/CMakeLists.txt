@@ -111,3 +111,39 @@ foreach(sheet ${SG_SHEETS})
       ENVIRONMENT ${env} LABELS calibration)
   endforeach()
 endforeach()
+
+# `new-sheet` as a tutor uses it: the sheet it writes, baked, passes the
+# conformance suite and the calibration margin as it stands, in a course
+# folder of its own.
+set(SG_SCAFFOLD ${CMAKE_BINARY_DIR}/scaffold-course)
+add_test(NAME scaffold.course
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DCOURSE=${SG_SCAFFOLD}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scaffold/course.cmake)
+add_test(NAME scaffold.new-sheet
+         COMMAND shadergrade new-sheet exercises/demo --title "Demo: diffuse lighting"
+         WORKING_DIRECTORY ${SG_SCAFFOLD})
+add_test(NAME scaffold.bake
+         COMMAND shadergrade bake --sheet exercises/demo
+         WORKING_DIRECTORY ${SG_SCAFFOLD})
+set_tests_properties(scaffold.course PROPERTIES FIXTURES_SETUP sg_scaffold_course LABELS e2e)
+set_tests_properties(scaffold.new-sheet PROPERTIES
+  FIXTURES_REQUIRED sg_scaffold_course FIXTURES_SETUP sg_scaffold_sheet LABELS e2e)
+set_tests_properties(scaffold.bake PROPERTIES
+  FIXTURES_REQUIRED "sg_scaffold_course;sg_scaffold_sheet" FIXTURES_SETUP sg_scaffold_baked
+  LABELS e2e)
+if(TARGET shadergrade_e2e_tests)
+  add_test(NAME scaffold.conformance
+           COMMAND shadergrade_e2e_tests --gtest_filter=*Conformance*
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scaffold.conformance PROPERTIES
+    ENVIRONMENT SHADERGRADE_COURSE=${SG_SCAFFOLD}
+    FIXTURES_REQUIRED "sg_scaffold_course;sg_scaffold_sheet;sg_scaffold_baked" LABELS e2e)
+endif()
+add_test(NAME scaffold.calibrate
+         COMMAND shadergrade calibrate --sheet grading/demo.toml
+                 --alternatives tests/data/alternatives/demo/alternatives.toml
+                 --out calibration --report calibration/llvmpipe.txt
+                 --require-margin ${SG_REQUIRED_MARGIN}
+         WORKING_DIRECTORY ${SG_SCAFFOLD})
+set_tests_properties(scaffold.calibrate PROPERTIES
+  FIXTURES_REQUIRED "sg_scaffold_course;sg_scaffold_sheet;sg_scaffold_baked" LABELS e2e)

@@ -12,10 +12,15 @@
 // - the kit holds no solution and names no hidden scene.
 // The calibration margin is the calibration tests' (tests/CMakeLists.txt),
 // which are made for every sheet found likewise.
+//
+// The sheets are this repository's, or with SHADERGRADE_COURSE set those of
+// that course folder (laid out as this one: exercises/, reference/,
+// grading/, tests/data/alternatives/), as the test of `new-sheet` runs it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <map>
 
 #include "e2e_support.hpp"
@@ -26,11 +31,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+fs::path course_dir() {
+  const char* course = std::getenv("SHADERGRADE_COURSE");
+  return course && *course ? fs::path(course) : source_dir();
+}
+
+bool own_course() { return course_dir() == source_dir(); }
+
 // The sheets: every folder of exercises/ with a sheet.toml, by name.
 std::vector<std::string> sheets() {
   std::vector<std::string> out;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(source_dir() / "exercises", ec)) {
+  for (const auto& e : fs::directory_iterator(course_dir() / "exercises", ec)) {
     if (e.is_directory() && fs::is_regular_file(e.path() / "sheet.toml")) {
       out.push_back(e.path().filename().string());
     }
@@ -40,21 +52,21 @@ std::vector<std::string> sheets() {
 }
 
 fs::path grading_file(const std::string& sheet) {
-  return source_dir() / "grading" / (sheet + ".toml");
+  return course_dir() / "grading" / (sheet + ".toml");
 }
 
 // The sheet with its hidden scenes where it has a grading file.
 fs::path graded_spec(const std::string& sheet) {
   std::error_code ec;
   return fs::is_regular_file(grading_file(sheet), ec) ? grading_file(sheet)
-                                                       : source_dir() / "exercises" / sheet;
+                                                       : course_dir() / "exercises" / sheet;
 }
 
 const SheetSpec& public_sheet(const std::string& sheet) {
   static auto* loaded = new std::map<std::string, SheetSpec>;
   auto it = loaded->find(sheet);
   if (it == loaded->end()) {
-    auto spec = load_sheet(source_dir() / "exercises" / sheet);
+    auto spec = load_sheet(course_dir() / "exercises" / sheet);
     it = loaded->emplace(sheet, spec ? spec.value() : SheetSpec{}).first;
   }
   return it->second;
@@ -72,7 +84,7 @@ Grader& graded(const std::string& sheet) {
 Grader& public_grader(const std::string& sheet) {
   static auto* graders = new std::map<std::string, Grader*>;
   Grader*& grader = (*graders)[sheet];
-  if (grader == nullptr) grader = make_grader(source_dir() / "exercises" / sheet).release();
+  if (grader == nullptr) grader = make_grader(course_dir() / "exercises" / sheet).release();
   return *grader;
 }
 
@@ -127,7 +139,7 @@ std::vector<MistakeCase> mistake_cases() {
 std::vector<AlternativeCase> alternative_cases() {
   std::vector<AlternativeCase> out;
   for (const auto& sheet : sheets()) {
-    auto loaded = load_alternatives(source_dir() / "tests/data/alternatives" / sheet /
+    auto loaded = load_alternatives(course_dir() / "tests/data/alternatives" / sheet /
                                     "alternatives.toml");
     if (!loaded) continue;
     for (const auto& a : *loaded) out.push_back({sheet, a});
@@ -146,9 +158,9 @@ void PrintTo(const AlternativeCase& c, std::ostream* out) {
 
 TEST(Conformance, FindsEverySheet) {
   const auto found = sheets();
-  ASSERT_GE(found.size(), 2u);
+  ASSERT_GE(found.size(), own_course() ? 2u : 1u) << course_dir();
   for (const auto& sheet : found) {
-    auto spec = load_sheet(source_dir() / "exercises" / sheet);
+    auto spec = load_sheet(course_dir() / "exercises" / sheet);
     EXPECT_TRUE(spec.ok()) << sheet << ": " << spec.diagnostics().to_string();
     auto graded_sheet = load_sheet(graded_spec(sheet));
     EXPECT_TRUE(graded_sheet.ok()) << sheet << ": " << graded_sheet.diagnostics().to_string();
@@ -176,7 +188,7 @@ TEST_P(ConformanceReference, PassesEveryPublicAndHiddenSceneExactly) {
 // draws now: a change to a scene, an asset, the contract or the texture code
 // that forgot `shadergrade bake` fails here.
 TEST_P(ConformanceReference, DrawsWhatItsBakedImagesShow) {
-  auto grader = make_grader(source_dir() / "exercises" / GetParam().sheet,
+  auto grader = make_grader(course_dir() / "exercises" / GetParam().sheet,
                             [](SheetSpec&, GraderOptions& options) {
                               options.prefer_baked = true;
                               options.cache_dir.clear();
@@ -206,7 +218,7 @@ TEST_P(ConformanceMistake, FailsAPublicSceneAndIsNamed) {
   // ones (as a tutor's own wrongly made assets would be).
   std::unique_ptr<Grader> own;
   if (mistake.textures) {
-    own = make_grader(source_dir() / "exercises" / sheet,
+    own = make_grader(course_dir() / "exercises" / sheet,
                       [&](SheetSpec& spec, GraderOptions& options) {
                         spec.textures = *mistake.textures;
                         options.prefer_baked = true;
@@ -283,8 +295,9 @@ TEST_P(ConformanceSheet, ItsKitHoldsNoSolutionAndNamesNoHiddenScene) {
   const std::string sheet = GetParam();
   TempDir dir;
   const fs::path kit = dir.path() / "kit";
-  CommandResult made = run_shadergrade("kit --sheet exercises/" + sheet + " --out '" +
-                                       kit.string() + "'");
+  CommandResult made = run_shadergrade("kit --sheet '" +
+                                       (course_dir() / "exercises" / sheet).string() +
+                                       "' --out '" + kit.string() + "'");
   ASSERT_EQ(made.exit_code, 0) << made.output;
   std::vector<std::string> secret;
   const fs::path reference = public_sheet(sheet).reference_dir;
