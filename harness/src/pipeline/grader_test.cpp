@@ -1,9 +1,10 @@
 // The Grader above a fake backend (render.hpp): grading, the render cache,
-// baked images standing in for absent reference shaders, and views the sheet
-// does not hold, all without a GL driver.
+// baked images standing in for absent reference shaders, views the sheet
+// does not hold, render passes and the diagnosis, all without a GL driver.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -277,6 +278,84 @@ TEST_F(FakeGraderWithAPass, APassThatCannotBeReadIsTheSheetsErrorSaidOnce) {
   EXPECT_EQ(said.find("does not build"), said.rfind("does not build")) << said;
   EXPECT_EQ(counts->draws, 0);
   ASSERT_EQ(result.scenes.size(), 2u);
+}
+
+// The sheet with a catalogue of known mistakes: the diagnosis names the
+// one a failing render is drawn like.
+class FakeGraderWithMistakes : public FakeGrader {
+ protected:
+  void SetUp() override {
+    FakeGrader::SetUp();
+    std::string text = kSheet;
+    text.replace(text.find("baked_images = \"images\"\n"), 0,
+                 "mistakes = \"mistakes/mistakes.toml\"\n");
+    write(dir_ / "sheet.toml", text);
+    write(dir_ / "mistakes/mistakes.toml",
+          "[[mistake]]\ntask = \"t\"\nid = \"swapped\"\ntitle = \"red and blue swapped\"\n"
+          "hint = \"Swap them back.\"\nhint_de = \"Tausche sie zurueck.\"\n\n"
+          "[[mistake]]\ntask = \"t\"\nid = \"grey\"\ntitle = \"no tint\"\n"
+          "hint = \"Use uTint.\"\n\n"
+          "[[mistake]]\ntask = \"t\"\nid = \"also-grey\"\ntitle = \"the tint's mean\"\n"
+          "hint = \"Use uTint itself.\"\n");
+    for (const char* id : {"swapped", "grey", "also-grey"}) {
+      write(dir_ / "mistakes/t" / id / "t.vert", kVertex);
+    }
+    write(dir_ / "mistakes/t/swapped/t.frag", fragment("vec4(uTint.bgr, 1.0)"));
+    // The fake backend draws a program by its sources' hash: these two draw
+    // the same, as two mistakes can on a scene.
+    write(dir_ / "mistakes/t/grey/t.frag", fragment("vec4(vec3(0.5), 1.0)"));
+    write(dir_ / "mistakes/t/also-grey/t.frag", fragment("vec4(vec3(0.5), 1.0)"));
+    write(dir_ / "grey/t.vert", kVertex);
+    write(dir_ / "grey/t.frag", fragment("vec4(vec3(0.5), 1.0)"));
+    write(dir_ / "unlike/t.vert", kVertex);
+    write(dir_ / "unlike/t.frag", fragment("vec4(uTint.gbr * 0.25, 1.0)"));
+  }
+};
+
+TEST_F(FakeGraderWithMistakes, AFailingRenderDrawnLikeAMistakeIsToldItsHint) {
+  auto counts = std::make_shared<FakeBackendCounts>();
+  auto g = grader(counts, /*cache=*/true);
+  ASSERT_EQ(g->mistakes().size(), 3u) << g->mistakes_diagnostics().to_string();
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "student");  // uTint.bgr
+  EXPECT_EQ(result.verdict, Verdict::fail);
+  for (const SceneResult& scene : result.scenes) {
+    ASSERT_TRUE(scene.mistake.has_value()) << scene.scene_id;
+    EXPECT_EQ(scene.mistake->id, "swapped");
+    EXPECT_EQ(scene.mistake->hint, "Swap them back.");
+    EXPECT_EQ(scene.mistake->hint_de, "Tausche sie zurueck.");
+    EXPECT_TRUE(scene.mistake->drawn_the_same.empty());
+  }
+  // The mistakes' images are not kept in memory but in the cache: a second
+  // student drawn like the same mistake draws only their own scenes.
+  const int draws = counts->draws;
+  (void)g->run_task(g->sheet().tasks[0], dir_ / "student");
+  EXPECT_EQ(counts->draws, draws + 2);
+}
+
+TEST_F(FakeGraderWithMistakes, TwoMistakesThatDrawTheSameAreBothNamedAndTheHintSaysSo) {
+  auto g = grader(std::make_shared<FakeBackendCounts>());
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "grey");
+  for (const SceneResult& scene : result.scenes) {
+    ASSERT_TRUE(scene.mistake.has_value()) << scene.scene_id;
+    std::vector<std::string> named{scene.mistake->id};
+    for (const auto& same : scene.mistake->drawn_the_same) named.push_back(same.id);
+    std::sort(named.begin(), named.end());
+    EXPECT_EQ(named, (std::vector<std::string>{"also-grey", "grey"})) << scene.scene_id;
+    EXPECT_NE(scene.mistake->hint.find("looks the same"), std::string::npos)
+        << scene.mistake->hint;
+  }
+}
+
+TEST_F(FakeGraderWithMistakes, ARenderLikeNoMistakeIsToldNone) {
+  auto g = grader(std::make_shared<FakeBackendCounts>());
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "unlike");
+  EXPECT_EQ(result.verdict, Verdict::fail);
+  for (const SceneResult& scene : result.scenes) {
+    EXPECT_FALSE(scene.mistake.has_value()) << scene.scene_id << " named " << scene.mistake->id;
+  }
+  // The reference is never taken for a mistake.
+  TaskResult own = g->run_task(g->sheet().tasks[0], dir_ / "reference");
+  for (const SceneResult& scene : own.scenes) EXPECT_FALSE(scene.mistake.has_value());
 }
 
 }  // namespace
