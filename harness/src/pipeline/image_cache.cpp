@@ -1,0 +1,75 @@
+// The render cache's file format (image_cache.hpp).
+#include "image_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "shadergrade/files.hpp"
+
+namespace sg::cache {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The cache stores raw pixels: decoding a PNG costs milliseconds, reading
+// the bytes from the page cache a fraction of that. Layout: an 8-byte magic,
+// width and height as int32, then width * height * 3 samples: floats for
+// textures, bytes for renders (which are quantised to 8 bits anyway, so the
+// bytes hold them exactly at a quarter of the size).
+constexpr char kFloatMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '1', '\n'};
+constexpr char kByteMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '8', '\n'};
+
+}  // namespace
+
+std::string file_bytes(const fs::path& path) { return read_file(path).value_or(std::string()); }
+
+bool write_cached_image(const Image& image, const fs::path& path, CacheFormat format) {
+  const std::int32_t size[2] = {image.width, image.height};
+  const std::string_view header(reinterpret_cast<const char*>(size), sizeof size);
+  if (format == CacheFormat::floats) {
+    return write_file_atomically(
+               path, {std::string_view(kFloatMagic, sizeof kFloatMagic), header,
+                      std::string_view(reinterpret_cast<const char*>(image.pixels.data()),
+                                       image.pixels.size() * sizeof(float))})
+        .empty();
+  }
+  std::string bytes(image.pixels.size(), '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const float v = std::clamp(image.pixels[i], 0.0f, 1.0f);
+    bytes[i] = static_cast<char>(static_cast<std::uint8_t>(std::lround(v * 255.0f)));
+  }
+  return write_file_atomically(path,
+                               {std::string_view(kByteMagic, sizeof kByteMagic), header, bytes})
+      .empty();
+}
+
+std::optional<Image> read_cached_image(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[sizeof kFloatMagic];
+  std::int32_t size[2];
+  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
+      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384) {
+    return std::nullopt;
+  }
+  Image image(size[0], size[1]);
+  if (std::memcmp(magic, kFloatMagic, sizeof magic) == 0) {
+    if (!in.read(reinterpret_cast<char*>(image.pixels.data()),
+                 static_cast<std::streamsize>(image.pixels.size() * sizeof(float)))) {
+      return std::nullopt;
+    }
+    return image;
+  }
+  if (std::memcmp(magic, kByteMagic, sizeof magic) != 0) return std::nullopt;
+  std::string bytes(image.pixels.size(), '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    image.pixels[i] = static_cast<float>(static_cast<std::uint8_t>(bytes[i])) / 255.0f;
+  }
+  return image;
+}
+
+}  // namespace sg::cache
