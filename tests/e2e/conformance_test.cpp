@@ -9,7 +9,8 @@
 // - every known mistake fails a public scene and is named on one;
 // - every correct alternative passes every scene;
 // - the templates score 0, without crashing, and are taken for no mistake;
-// - the kit holds no solution and names no hidden scene.
+// - the kit holds no solution and names no hidden scene;
+// - its German titles and hints address the student with du.
 // The calibration margin is the calibration tests' (tests/CMakeLists.txt),
 // which are made for every sheet found likewise.
 //
@@ -22,6 +23,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <map>
+#include <regex>
 
 #include "e2e_support.hpp"
 #include "shadergrade/files.hpp"
@@ -321,6 +323,23 @@ TEST_P(ConformanceSheet, ItsKitHoldsNoSolutionAndNamesNoHiddenScene) {
     for (const auto& id : hidden) {
       EXPECT_EQ(text.find(id), std::string::npos) << e.path() << " names " << id;
     }
+  }
+}
+
+// The German report addresses the student one way, with du: so must the
+// sheet's German titles and hints.
+TEST_P(ConformanceSheet, ItsGermanTextsSayDu) {
+  const std::regex formal(
+      R"((^|[^A-Za-zÄÖÜäöüß])(Sie|Ihr|Ihre|Ihrem|Ihren|Ihrer|Ihres|Ihnen)([^A-Za-zÄÖÜäöüß]|$))");
+  const SheetSpec& sheet = public_sheet(GetParam());
+  for (const auto& task : sheet.tasks) {
+    EXPECT_FALSE(std::regex_search(task.title_de, formal)) << task.id << ": " << task.title_de;
+  }
+  if (sheet.mistakes_file.empty()) return;
+  auto mistakes = load_mistakes(sheet.mistakes_file, sheet.textures);
+  ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
+  for (const auto& m : *mistakes) {
+    EXPECT_FALSE(std::regex_search(m.hint_de, formal)) << m.task << "/" << m.id << ": " << m.hint_de;
   }
 }
 
