@@ -15,7 +15,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= $(JOBS)
 FUZZERS := spec archive glsl image
 # Every module with unit tests.
-UNIT_TESTS := core protocol submissions image compare mesh glsl render texture lean uvspace normalbake stereo preview spec contract pipeline report calibrate scaffold batch
+UNIT_TESTS := core protocol lang submissions image compare mesh glsl render texture lean uvspace normalbake stereo preview spec contract pipeline report calibrate scaffold batch
 # Leaks inside the uninstrumented libraries are theirs (tests/sanitize/lsan.supp);
 # UB aborts at the first report (-fno-sanitize-recover), with a stack.
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \

@@ -80,6 +80,16 @@ sg_module(lean DEPS sg_image TEST_DEPS sg_texture)
 sg_module(uvspace DEPS sg_image sg_mesh)
 sg_module(normalbake DEPS sg_uvspace)
 sg_module(preview DEPS sg_render sg_mesh glm::glm TEST_DEPS sg_texture)
+# The message catalogues, one TOML file per language, built into sg_lang.
+file(GLOB SG_CATALOGUES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lang/*.toml)
+set(SG_CATALOGUE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/lang_catalogues.cpp)
+add_custom_command(OUTPUT ${SG_CATALOGUE_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SG_CATALOGUE_SOURCE} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/lang
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
+  DEPENDS ${SG_CATALOGUES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
+  COMMENT "Embedding the message catalogues")
+sg_module(lang DEPS tomlplusplus::tomlplusplus)
+target_sources(sg_lang PRIVATE ${SG_CATALOGUE_SOURCE})
 sg_module(spec DEPS sg_compare sg_glsl glm::glm tomlplusplus::tomlplusplus)
 sg_module(contract DEPS sg_spec sg_lean sg_render glm::glm)
 sg_module(pipeline DEPS sg_protocol sg_contract sg_spec sg_texture sg_lean sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)

@@ -1,0 +1,23 @@
+# Writes OUT, a C++ source that holds each message catalogue of harness/lang/
+# (one TOML file per language) as a string, so that the command carries its
+# languages with it. Run as cmake -DOUT=<file> -DDIR=<harness/lang> -P.
+file(GLOB CATALOGUES ${DIR}/*.toml)
+list(SORT CATALOGUES)
+set(body "// Generated from harness/lang/*.toml by embed_catalogues.cmake.\n")
+string(APPEND body "#include <string_view>\n#include <utility>\n\nnamespace sg::lang_detail {\n\n")
+string(APPEND body "extern const std::pair<std::string_view, std::string_view> kCatalogues[];\n")
+string(APPEND body "extern const int kCatalogueCount;\n\n")
+string(APPEND body "const std::pair<std::string_view, std::string_view> kCatalogues[] = {\n")
+set(count 0)
+foreach(file ${CATALOGUES})
+  get_filename_component(code ${file} NAME_WE)
+  file(READ ${file} text)
+  string(FIND "${text}" ")sgcatalogue\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} holds the string that ends its literal")
+  endif()
+  string(APPEND body "    {\"${code}\", R\"sgcatalogue(${text})sgcatalogue\"},\n")
+  math(EXPR count "${count} + 1")
+endforeach()
+string(APPEND body "};\n\nconst int kCatalogueCount = ${count};\n\n}  // namespace sg::lang_detail\n")
+file(WRITE ${OUT} "${body}")

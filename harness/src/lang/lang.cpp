@@ -1,0 +1,137 @@
+// Message catalogues (lang.hpp). The TOML texts are built into the command
+// (embed_catalogues.cmake); they are read once, on first use. Nested tables
+// make dotted keys: [check] total = "..." is "check.total".
+#include "shadergrade/lang.hpp"
+
+#include <toml++/toml.h>
+
+#include <iostream>
+#include <memory>
+
+namespace sg::lang_detail {
+extern const std::pair<std::string_view, std::string_view> kCatalogues[];
+extern const int kCatalogueCount;
+}  // namespace sg::lang_detail
+
+namespace sg::lang {
+
+namespace {
+
+void flatten(const toml::table& table, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  for (const auto& [key, node] : table) {
+    const std::string name = prefix.empty() ? std::string(key.str())
+                                            : prefix + "." + std::string(key.str());
+    if (const toml::table* inner = node.as_table()) {
+      flatten(*inner, name, out);
+    } else if (auto text = node.value<std::string>()) {
+      out[name] = *text;
+    }
+  }
+}
+
+std::map<std::string, std::string> parse(std::string_view code, std::string_view text) {
+  std::map<std::string, std::string> messages;
+  try {
+    flatten(toml::parse(text, std::string("harness/lang/") + std::string(code) + ".toml"), "",
+            messages);
+  } catch (const toml::parse_error& e) {
+    // The catalogues are the harness's own and tested; this is a build gone wrong.
+    std::cerr << "shadergrade: the '" << code << "' message catalogue is broken: "
+              << e.description() << "\n";
+  }
+  return messages;
+}
+
+struct Catalogues {
+  std::vector<std::unique_ptr<Catalogue>> all;  // English first
+};
+
+const Catalogues& loaded() {
+  static const Catalogues* catalogues = [] {
+    auto* c = new Catalogues;
+    std::string_view english;
+    for (int i = 0; i < lang_detail::kCatalogueCount; ++i) {
+      if (lang_detail::kCatalogues[i].first == "en") english = lang_detail::kCatalogues[i].second;
+    }
+    c->all.push_back(std::make_unique<Catalogue>("en", parse("en", english), nullptr));
+    for (int i = 0; i < lang_detail::kCatalogueCount; ++i) {
+      const auto& [code, text] = lang_detail::kCatalogues[i];
+      if (code == "en") continue;
+      c->all.push_back(
+          std::make_unique<Catalogue>(std::string(code), parse(code, text), c->all.front().get()));
+    }
+    return c;
+  }();
+  return *catalogues;
+}
+
+}  // namespace
+
+Catalogue::Catalogue(std::string code, std::map<std::string, std::string> messages,
+                     const Catalogue* fallback)
+    : code_(std::move(code)), messages_(std::move(messages)), fallback_(fallback) {}
+
+bool Catalogue::has(std::string_view key) const {
+  return messages_.find(std::string(key)) != messages_.end();
+}
+
+std::string Catalogue::operator()(std::string_view key, Args args) const {
+  auto it = messages_.find(std::string(key));
+  if (it == messages_.end()) {
+    if (fallback_) return (*fallback_)(key, args);
+    std::string missing(1, '[');
+    missing.append(key).push_back(']');
+    return missing;
+  }
+  const std::string& sentence = it->second;
+  std::string out;
+  out.reserve(sentence.size() + 32);
+  for (std::size_t i = 0; i < sentence.size(); ++i) {
+    if (sentence[i] == '{') {
+      const std::size_t close = sentence.find('}', i);
+      if (close != std::string::npos) {
+        const std::string_view name(sentence.data() + i + 1, close - i - 1);
+        bool filled = false;
+        for (const auto& [slot, value] : args) {
+          if (slot == name) {
+            out += value;
+            filled = true;
+            break;
+          }
+        }
+        // An unfilled slot stays visible, as a missing key does.
+        if (!filled) out.append(sentence, i, close - i + 1);
+        i = close;
+        continue;
+      }
+    }
+    out += sentence[i];
+  }
+  return out;
+}
+
+const Catalogue& catalogue(std::string_view code) {
+  for (const auto& c : loaded().all)
+    if (c->code() == code) return *c;
+  return *loaded().all.front();
+}
+
+std::vector<std::string> codes() {
+  std::vector<std::string> out;
+  for (const auto& c : loaded().all) out.push_back(c->code());
+  return out;
+}
+
+std::vector<std::string> slots_of(std::string_view sentence) {
+  std::vector<std::string> out;
+  for (std::size_t i = sentence.find('{'); i != std::string_view::npos;
+       i = sentence.find('{', i + 1)) {
+    const std::size_t close = sentence.find('}', i);
+    if (close == std::string_view::npos) break;
+    out.emplace_back(sentence.substr(i + 1, close - i - 1));
+  }
+  return out;
+}
+
+}  // namespace sg::lang

@@ -1,0 +1,70 @@
+// The message catalogues: every language says every sentence English does,
+// with the same slots, and German addresses the student one way (du).
+#include "shadergrade/lang.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <regex>
+
+namespace sg::lang {
+namespace {
+
+TEST(Catalogues, EnglishComesFirstAndGermanIsThere) {
+  const auto all = codes();
+  ASSERT_GE(all.size(), 2u);
+  EXPECT_EQ(all.front(), "en");
+  EXPECT_NE(std::find(all.begin(), all.end(), "de"), all.end());
+  EXPECT_FALSE(catalogue("en").messages().empty());
+}
+
+TEST(Catalogues, EveryLanguageHasEveryEnglishSentenceWithItsSlots) {
+  const Catalogue& english = catalogue("en");
+  for (const std::string& code : codes()) {
+    const Catalogue& other = catalogue(code);
+    for (const auto& [key, sentence] : english.messages()) {
+      ASSERT_TRUE(other.has(key)) << code << " lacks " << key;
+      auto want = slots_of(sentence), have = slots_of(other.messages().at(key));
+      std::sort(want.begin(), want.end());
+      std::sort(have.begin(), have.end());
+      EXPECT_EQ(have, want) << code << ": the slots of " << key;
+    }
+    for (const auto& [key, sentence] : other.messages()) {
+      EXPECT_TRUE(english.has(key)) << code << " has " << key << ", which English does not";
+    }
+  }
+}
+
+TEST(Catalogues, GermanSaysDuThroughout) {
+  // The formal forms, as whole words; "Sie" may start no sentence either.
+  const std::regex formal(R"((^|[^A-Za-zÄÖÜäöüß])(Sie|Ihr|Ihre|Ihrem|Ihren|Ihrer|Ihnen)([^A-Za-zÄÖÜäöüß]|$))");
+  for (const auto& [key, sentence] : catalogue("de").messages()) {
+    EXPECT_FALSE(std::regex_search(sentence, formal)) << key << ": " << sentence;
+  }
+}
+
+TEST(Catalogues, SlotsAreFilledAndWhatIsMissingShows) {
+  const Catalogue& english = catalogue("en");
+  const std::string total = english("check.total_points", {{"points", "7.5"}, {"max", "10"}});
+  EXPECT_NE(total.find("7.5"), std::string::npos) << total;
+  EXPECT_NE(total.find("10"), std::string::npos) << total;
+  EXPECT_EQ(english("no.such.key"), "[no.such.key]");
+  // An unfilled slot stays in view.
+  EXPECT_NE(english("check.total_points", {{"points", "1"}}).find("{max}"), std::string::npos);
+  // Any other code is English.
+  EXPECT_EQ(&catalogue("xx"), &english);
+}
+
+TEST(Catalogues, AKeyALanguageLacksIsEnglishs) {
+  Catalogue english("en", {{"a", "one {n}"}}, nullptr);
+  Catalogue other("zz", {}, &english);
+  EXPECT_EQ(other("a", {{"n", "2"}}), "one 2");
+}
+
+TEST(Catalogues, SlotsOfASentence) {
+  EXPECT_EQ(slots_of("{a} of {b} and {a}"), (std::vector<std::string>{"a", "b", "a"}));
+  EXPECT_TRUE(slots_of("none").empty());
+}
+
+}  // namespace
+}  // namespace sg::lang
