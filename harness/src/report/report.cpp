@@ -416,29 +416,32 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
         hidden.empty() || total == 0
             ? task.points
             : std::min(task.points, task.max_points * visible_passed / static_cast<double>(total));
+    // Each test's status and tag come from the scenes it shows: the public
+    // scenes' test must not give away how the hidden ones went.
     auto test = [&](const std::string& name, double score, double max_score,
-                    const std::string& output, const char* visibility) {
+                    SceneSelection selection, const char* visibility) {
+      const Verdict verdict = selection_verdict(task, selection);
       tests.push_back({
           {"name", name},
           {"number", std::to_string(number++)},
           {"score", score},
           {"max_score", max_score},
-          {"status", task.verdict == Verdict::pass ? "passed" : "failed"},
-          {"output", output},
-          {"tags", nlohmann::json::array({verdict_name(task.verdict)})},
+          {"status", verdict == Verdict::pass ? "passed" : "failed"},
+          {"output", task_details(task, tolerance, images, selection)},
+          {"tags", nlohmann::json::array({verdict_name(verdict)})},
           {"visibility", visibility},
       });
     };
     if (hidden.empty()) {
-      test(task.task_id + ": " + task.title, task.points, task.max_points,
-           task_details(task, tolerance, images), "visible");
+      test(task.task_id + ": " + task.title, task.points, task.max_points, SceneSelection::all,
+           "visible");
       continue;
     }
     test(task.task_id + ": " + task.title, visible_points, visible_max,
-         task_details(task, tolerance, images, SceneSelection::public_only), "visible");
+         SceneSelection::public_only, "visible");
     test(task.task_id + ": " + task.title + " (hidden scenes)",
          std::max(0.0, task.points - visible_points), task.max_points - visible_max,
-         task_details(task, tolerance, images, SceneSelection::hidden_only), "after_published");
+         SceneSelection::hidden_only, "after_published");
   }
   // The total names only what students may see before publication.
   double shown = 0, shown_max = 0;

@@ -551,3 +551,53 @@ TEST(DescribeDifference, ARegionalErrorGetsNoGlobalSentence) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+// phong with two public scenes and one hidden one; `public_pass` and
+// `hidden_pass` say which of them pass.
+CheckResult with_a_hidden_scene(bool public_pass, bool hidden_pass) {
+  CheckResult r = sample_result();
+  r.tasks.pop_back();
+  TaskResult& task = r.tasks[0];
+  SceneResult ball = failing_scene(0, {});
+  ball.passed = public_pass;
+  SceneResult knot = ball;
+  knot.scene_id = "knot";
+  SceneResult hidden = failing_scene(0, {});
+  hidden.scene_id = "hidden-1";
+  hidden.hidden = true;
+  hidden.passed = hidden_pass;
+  task.scenes = {ball, knot, hidden};
+  const int passed = task.scenes_passed();
+  task.points = task.max_points * passed / 3;
+  task.verdict = passed == 3 ? Verdict::pass : Verdict::fail;
+  return r;
+}
+
+TEST(GradescopeResults, ThePublicScenesTestSaysNothingOfTheHiddenOnes) {
+  const nlohmann::json j = gradescope_results(with_a_hidden_scene(true, false), SheetSpec{}, {});
+  ASSERT_EQ(j["tests"].size(), 2u);
+  const auto& shown = j["tests"][0];
+  EXPECT_EQ(shown["visibility"], "visible");
+  EXPECT_EQ(shown["status"], "passed") << shown.dump();
+  EXPECT_EQ(shown["tags"], nlohmann::json::array({"pass"}));
+  EXPECT_EQ(shown["output"].get<std::string>().rfind("pass: 2 of 2 scenes pass\n", 0), 0u)
+      << shown["output"];
+  const auto& after = j["tests"][1];
+  EXPECT_EQ(after["visibility"], "after_published");
+  EXPECT_EQ(after["status"], "failed");
+  EXPECT_EQ(after["tags"], nlohmann::json::array({"fail"}));
+  EXPECT_EQ(after["output"].get<std::string>().rfind("fail: 0 of 1 scenes pass\n", 0), 0u)
+      << after["output"];
+
+  // And the other way round: the hidden scenes' test passes on its own.
+  const nlohmann::json k = gradescope_results(with_a_hidden_scene(false, true), SheetSpec{}, {});
+  EXPECT_EQ(k["tests"][0]["status"], "failed");
+  EXPECT_EQ(k["tests"][1]["status"], "passed");
+  EXPECT_EQ(k["tests"][1]["tags"], nlohmann::json::array({"pass"}));
+}
+
+}  // namespace
+}  // namespace sg

@@ -50,12 +50,27 @@ Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task) {
   return spec ? spec->tolerance : Tolerance{};
 }
 
+namespace {
+
+bool is_selected(const SceneResult& scene, SceneSelection selection) {
+  return selection == SceneSelection::all ||
+         scene.hidden == (selection == SceneSelection::hidden_only);
+}
+
+}  // namespace
+
+Verdict selection_verdict(const TaskResult& task, SceneSelection selection) {
+  if (selection == SceneSelection::all) return task.verdict;
+  if (task.verdict != Verdict::pass && task.verdict != Verdict::fail) return task.verdict;
+  for (const auto& scene : task.scenes) {
+    if (is_selected(scene, selection) && !scene.passed) return Verdict::fail;
+  }
+  return Verdict::pass;
+}
+
 std::string task_details(const TaskResult& task, const Tolerance& tolerance,
                          const ImageIndex& images, SceneSelection selection) {
-  auto selected = [selection](const SceneResult& scene) {
-    return selection == SceneSelection::all ||
-           scene.hidden == (selection == SceneSelection::hidden_only);
-  };
+  auto selected = [selection](const SceneResult& scene) { return is_selected(scene, selection); };
   int passed = 0, count = 0;
   for (const auto& scene : task.scenes) {
     if (!selected(scene)) continue;
@@ -63,7 +78,7 @@ std::string task_details(const TaskResult& task, const Tolerance& tolerance,
     passed += scene.passed ? 1 : 0;
   }
   std::ostringstream output;
-  output << verdict_name(task.verdict) << ": " << passed << " of " << count << " scenes pass\n";
+  output << verdict_name(selection_verdict(task, selection)) << ": " << passed << " of " << count << " scenes pass\n";
   if (selection != SceneSelection::hidden_only) {
     for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
   }

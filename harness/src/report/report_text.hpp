@@ -41,6 +41,12 @@ enum class SceneSelection { all, public_only, hidden_only };
 std::string task_details(const TaskResult& task, const Tolerance& tolerance,
                          const ImageIndex& images, SceneSelection selection = SceneSelection::all);
 
+// The verdict of the selected scenes alone, so that what is shown of the
+// public scenes says nothing of the hidden ones: for a task that rendered
+// (pass or fail), pass when each selected scene passes; otherwise the
+// task's own (a task that does not build fails all its scenes alike).
+Verdict selection_verdict(const TaskResult& task, SceneSelection selection);
+
 // The messages outside any task, the total (or `total` in its place), and
 // what rendered.
 std::string result_summary(const CheckResult& result, const std::string& total = "");
