@@ -5,6 +5,7 @@
 // hidden scenes appear only as hidden-1, hidden-2, ... and have no images,
 // as in the Gradescope results.json and report.html.
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -114,12 +115,15 @@ nlohmann::json classroom_results(const CheckResult& result, const SheetSpec& she
   for (const auto& task : result.tasks) {
     tests.push_back({{"name", task.task_id + ": " + task.title},
                      {"status", classroom_status(task.verdict)},
-                     {"score", task.points},
-                     {"max_score", task.max_points},
+                     {"score", rounded_points(task.points)},
+                     {"max_score", rounded_points(task.max_points)},
                      {"message", short_message(task, task_tolerance(sheet, task))}});
   }
   const char* status = result.setup_failed() ? "error" : result.all_passed() ? "pass" : "fail";
-  return {{"version", 1}, {"status", status}, {"max_score", result.max_score()}, {"tests", tests}};
+  return {{"version", 1},
+          {"status", status},
+          {"max_score", rounded_points(result.max_score())},
+          {"tests", tests}};
 }
 
 namespace {
@@ -190,14 +194,16 @@ nlohmann::json prairielearn_results(const CheckResult& result, const SheetSpec& 
     tests.push_back(
         {{"name", task.task_id},
          {"description", task.title},
-         {"points", task.points},
-         {"max_points", task.max_points},
+         {"points", rounded_points(task.points)},
+         {"max_points", rounded_points(task.max_points)},
          {"message", short_message(task, tolerance)},
          {"output", shortened(task_details(task, tolerance, images), kPrairieLearnOutputLimit)}});
   }
   const double max = result.max_score();
+  // The share to four decimals: a percentage to two, as the points are.
+  const double share = max > 0 ? std::round(result.score() / max * 10000) / 10000 : 0.0;
   nlohmann::json json = {{"gradable", !result.setup_failed()},
-                         {"score", max > 0 ? result.score() / max : 0.0},
+                         {"score", share},
                          {"message", prairielearn_message(result)},
                          {"output", result_summary(result)},
                          {"tests", tests}};

@@ -432,16 +432,22 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
           {"visibility", visibility},
       });
     };
+    const double points_got = rounded_points(task.points);
+    const double points_max = rounded_points(task.max_points);
     if (hidden.empty()) {
-      test(task.task_id + ": " + task.title, task.points, task.max_points, SceneSelection::all,
+      test(task.task_id + ": " + task.title, points_got, points_max, SceneSelection::all,
            "visible");
       continue;
     }
-    test(task.task_id + ": " + task.title, visible_points, visible_max,
-         SceneSelection::public_only, "visible");
+    // The hidden share is what the rounded public share leaves of the
+    // rounded task, so that the two tests add up to the task's points.
+    const double shown_got = rounded_points(visible_points);
+    const double shown_max = rounded_points(visible_max);
+    test(task.task_id + ": " + task.title, shown_got, shown_max, SceneSelection::public_only,
+         "visible");
     test(task.task_id + ": " + task.title + " (hidden scenes)",
-         std::max(0.0, task.points - visible_points), task.max_points - visible_max,
-         SceneSelection::hidden_only, "after_published");
+         std::max(0.0, rounded_points(points_got - shown_got)),
+         rounded_points(points_max - shown_max), SceneSelection::hidden_only, "after_published");
   }
   // The total names only what students may see before publication.
   double shown = 0, shown_max = 0;
@@ -459,7 +465,7 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
                        " (the hidden scenes' results appear when the grades are published)"
                  : "";
   return {
-      {"score", result.score()},
+      {"score", rounded_points(result.score())},
       {"output", result_summary(result, total)},
       {"visibility", "visible"},
       {"stdout_visibility", "visible"},

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -597,6 +598,54 @@ TEST(GradescopeResults, ThePublicScenesTestSaysNothingOfTheHiddenOnes) {
   EXPECT_EQ(k["tests"][0]["status"], "failed");
   EXPECT_EQ(k["tests"][1]["status"], "passed");
   EXPECT_EQ(k["tests"][1]["tags"], nlohmann::json::array({"pass"}));
+}
+
+}  // namespace
+}  // namespace sg
+
+namespace sg {
+namespace {
+
+// No figure in the dumped JSON has more than two decimals (four for a share).
+bool has_long_decimals(const nlohmann::json& j) {
+  const std::string text = j.dump();
+  for (std::size_t at = text.find('.'); at != std::string::npos; at = text.find('.', at + 1)) {
+    std::size_t digits = 0;
+    while (at + 1 + digits < text.size() &&
+           std::isdigit(static_cast<unsigned char>(text[at + 1 + digits])))
+      ++digits;
+    if (digits > 4 && at > 0 && std::isdigit(static_cast<unsigned char>(text[at - 1]))) return true;
+  }
+  return false;
+}
+
+TEST(MachineReadablePoints, AreRoundedToTwoDecimals) {
+  // One scene of three passes: 10/3 points; the hidden scene is a third.
+  CheckResult r = with_a_hidden_scene(true, false);
+  r.tasks[0].scenes[1].passed = false;
+  r.tasks[0].points = 10.0 / 3;
+  const nlohmann::json gradescope = gradescope_results(r, SheetSpec{}, {});
+  EXPECT_FALSE(has_long_decimals(gradescope)) << gradescope.dump(2);
+  EXPECT_EQ(gradescope["score"].get<double>(), 3.33);
+  EXPECT_EQ(gradescope["tests"][0]["score"].get<double>(), 3.33);
+  EXPECT_EQ(gradescope["tests"][0]["max_score"].get<double>(), 6.67);
+  // The hidden share is what the public one leaves: the two add up to the task.
+  EXPECT_EQ(gradescope["tests"][1]["score"].get<double>(), 0.0);
+  EXPECT_EQ(gradescope["tests"][1]["max_score"].get<double>(), 3.33);
+
+  const nlohmann::json classroom = classroom_results(r, SheetSpec{});
+  EXPECT_FALSE(has_long_decimals(classroom)) << classroom.dump(2);
+  EXPECT_EQ(classroom["tests"][0]["score"].get<double>(), 3.33);
+
+  const nlohmann::json prairielearn = prairielearn_results(r, SheetSpec{}, {});
+  EXPECT_FALSE(has_long_decimals(prairielearn)) << prairielearn.dump(2);
+  EXPECT_EQ(prairielearn["tests"][0]["points"].get<double>(), 3.33);
+  EXPECT_EQ(prairielearn["score"].get<double>(), 0.3333);
+
+  // Whole points stay whole.
+  r.tasks[0].points = 10;
+  EXPECT_EQ(gradescope_results(r, SheetSpec{}, {})["score"].get<double>(), 10.0);
+  EXPECT_EQ(classroom_results(r, SheetSpec{})["max_score"].get<double>(), 10.0);
 }
 
 }  // namespace

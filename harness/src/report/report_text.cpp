@@ -24,6 +24,8 @@ std::string percent(double share) {
 
 std::string points(double p) { return format(p == std::floor(p) ? "%.0f" : "%.1f", p); }
 
+double rounded_points(double p) { return std::round(p * 100) / 100; }
+
 std::string with_thousands(std::int64_t n) {
   std::string digits = std::to_string(n), out;
   for (std::size_t i = 0; i < digits.size(); ++i) {

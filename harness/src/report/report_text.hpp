@@ -20,6 +20,11 @@ std::string percent(double share);
 // Points without needless decimals: "10", "4.5".
 std::string points(double p);
 
+// Points as the machine-readable outputs give them to course systems:
+// rounded to two decimals, as the gradebook's CSV writes them, so that 10/3
+// is 3.33 and not 3.3333333333333335; whole points stay whole.
+double rounded_points(double p);
+
 // 12345 as "12,345".
 std::string with_thousands(std::int64_t n);
 
