@@ -64,7 +64,8 @@ TEST_F(HtmlReport, ShowsVerdictsHintsAndTheOffendingSourceLine) {
   EXPECT_NE(html_->find("<span class=\"badge fail\">fail</span> phong"), std::string::npos);
   EXPECT_NE(html_->find("<span class=\"badge error\">error</span> gamma"), std::string::npos);
   EXPECT_NE(html_->find("Known mistake:</b> "), std::string::npos);
-  EXPECT_NE(html_->find("gamma.frag:4</code>"), std::string::npos) << "the error's place";
+  EXPECT_TRUE(std::regex_search(*html_, std::regex(R"re(gamma\.frag:4(:\d+)?</code>)re")))
+      << "the error's place";
   EXPECT_NE(html_->find("<mark><b>4</b>  fragColor = vec4(N, 1.0);</mark>"), std::string::npos)
       << "the offending line, marked";
   // Each failing scene with images has the wipe and the heat map's legend.

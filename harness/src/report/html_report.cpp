@@ -141,8 +141,12 @@ class SourceLines {
 // `with_source`: show the lines it points at (once for several messages
 // about the same line).
 std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source) {
+  // file:line:column as the terminal writes it (Diagnostic::to_string).
   std::string where = d.file.empty() ? "" : d.file;
-  if (!where.empty() && d.line > 0) where += ":" + std::to_string(d.line);
+  if (!where.empty() && d.line > 0) {
+    where += ":" + std::to_string(d.line);
+    if (d.column > 0) where += ":" + std::to_string(d.column);
+  }
   std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
   if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
   out += "<span class=severity>" + std::string(severity_name(d.severity)) + "</span> ";

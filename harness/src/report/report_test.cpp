@@ -650,3 +650,19 @@ TEST(MachineReadablePoints, AreRoundedToTwoDecimals) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(HtmlPage, NamesAMessagesPlaceByFileLineAndColumn) {
+  CheckResult r = sample_result();
+  r.tasks[1].diagnostics.error("student/sheet1/gamma.frag", 14, "'y' : undeclared identifier", 9);
+  const std::string html = html_report(r, SheetSpec{}, {}, {});
+  EXPECT_NE(html.find("<code class=where>student/sheet1/gamma.frag:14:9</code>"), std::string::npos)
+      << html;
+  // Without a column, file:line as before.
+  EXPECT_NE(html.find("<code class=where>student/sheet1/gamma.frag:12</code>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sg
