@@ -61,8 +61,9 @@ struct HtmlOptions {
 // verdict and points and its compile messages with the source lines they
 // point at; per scene its verdict, the known mistake's hint, what differs,
 // the student's render, the reference and the heat map with its legend
-// (from the files in `images`), a wipe between render and reference, and
-// the statistics. Passing scenes without images are listed in one line each.
+// (from the files in `images`, never a hidden scene's), a wipe between
+// render and reference, and the statistics. Passing scenes without images
+// are listed in one line each.
 std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
                         const HtmlOptions& options);
 

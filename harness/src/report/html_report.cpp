@@ -56,7 +56,8 @@ const Words kEnglish = {"Your render",
                         "Known mistake",
                         "Same known mistake as in",
                         "Passing scenes",
-                        "Hidden scenes are graded but not shown."};
+                        "Hidden scenes are graded with the others and listed here without their "
+                        "images."};
 const Words kGerman = {
     "Dein Bild",
     "Referenz",
@@ -73,7 +74,7 @@ const Words kGerman = {
     "Bekannter Fehler",
     "Derselbe bekannte Fehler wie in",
     "Bestandene Szenen",
-    "Versteckte Szenen werden bewertet, aber nicht gezeigt."};
+    "Versteckte Szenen werden wie die anderen bewertet und hier ohne ihre Bilder aufgeführt."};
 
 const char* verdict_class(Verdict v) {
   switch (v) {
@@ -354,8 +355,10 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     for (const auto& scene : task.scenes) {
       any_hidden = any_hidden || scene.hidden;
       if (!scene.rendered) continue;
+      // A hidden scene's images would show it to the student (check
+      // --conceal-hidden writes none); its verdict and figures are shown.
       auto it = images.find(scene_key(task, scene));
-      const SceneImages* scene_images = it == images.end() ? nullptr : &it->second;
+      const SceneImages* scene_images = it == images.end() || scene.hidden ? nullptr : &it->second;
       if (scene.passed && !scene_images) {
         passing_without_images.push_back(&scene);
         continue;

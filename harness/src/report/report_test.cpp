@@ -666,3 +666,27 @@ TEST(HtmlPage, NamesAMessagesPlaceByFileLineAndColumn) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(HtmlPage, ShowsNoImageOfAHiddenSceneAndSaysWhatItShows) {
+  CheckResult r = with_a_hidden_scene(false, false);
+  ScratchDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  ImageIndex images;
+  ASSERT_FALSE(write_scene_images(r, dir.path, ImagePolicy::failing, images).has_errors());
+  ASSERT_EQ(images.count("phong/hidden-1"), 1u);
+  const std::string html = html_report(r, SheetSpec{}, images, {});
+  // The public scenes' images are there, the hidden one's are not.
+  EXPECT_NE(html.find("alt=\"student render of ball\""), std::string::npos);
+  EXPECT_EQ(html.find("render of hidden-1"), std::string::npos) << html;
+  const std::size_t card = html.find("id=\"phong-hidden-1\"");
+  ASSERT_NE(card, std::string::npos);
+  EXPECT_EQ(html.find("<img", card), std::string::npos);
+  EXPECT_EQ(html.find("not shown"), std::string::npos);
+  EXPECT_NE(html.find("listed here without their images"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sg
