@@ -47,6 +47,10 @@ struct SceneResult {
   std::string description;
   bool hidden = false;
   bool rendered = false;  // false when rendering failed (see the task's diagnostics)
+  // For a scene that was tried and not rendered, the messages that say why
+  // (they are among the task's too): the reports name them with the scene.
+  // Empty when the task did not build, so no scene was tried.
+  Diagnostics diagnostics;
   bool passed = false;
   Comparison comparison;
   Image student;  // what the student's shaders drew

@@ -185,6 +185,30 @@ TEST_F(FakeGrader, BakedImagesStandInForAbsentReferenceShaders) {
       << reference.diagnostics().to_string();
 }
 
+TEST_F(FakeGrader, ASceneThatIsNotRenderedKeepsTheMessagesThatSayWhy) {
+  // No reference shaders and no baked images: no scene can be compared.
+  fs::remove_all(dir_ / "reference");
+  auto g = grader(std::make_shared<FakeBackendCounts>());
+  TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "student");
+  ASSERT_EQ(result.scenes.size(), 2u);
+  for (const auto& scene : result.scenes) {
+    EXPECT_FALSE(scene.rendered);
+    ASSERT_FALSE(scene.diagnostics.empty()) << scene.scene_id;
+    // Its own messages, among the task's.
+    EXPECT_NE(scene.diagnostics.to_string().find("scene '" + scene.scene_id + "'"),
+              std::string::npos)
+        << scene.diagnostics.to_string();
+    EXPECT_NE(result.diagnostics.to_string().find(scene.diagnostics.to_string()),
+              std::string::npos);
+  }
+
+  // A task that does not build tries no scene: nothing of its own to say.
+  write(dir_ / "student/t.frag", "#version 330 core\nvoid main() { undeclared = 1; }\n");
+  TaskResult broken = g->run_task(g->sheet().tasks[0], dir_ / "student");
+  EXPECT_EQ(broken.verdict, Verdict::error);
+  for (const auto& scene : broken.scenes) EXPECT_TRUE(scene.diagnostics.empty());
+}
+
 TEST_F(FakeGrader, AViewTheSheetDoesNotHoldIsDrawnAfreshAndNeverCached) {
   auto counts = std::make_shared<FakeBackendCounts>();
   auto g = grader(counts, /*cache=*/true);

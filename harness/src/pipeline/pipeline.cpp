@@ -531,9 +531,11 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     set_activity("comparing scene '" + scene->id + "' of task '" + task.id + "'");
     if (!image) {
       result.diagnostics.append(image.diagnostics());
+      s.diagnostics = image.diagnostics();
       any_error = true;
     } else if (!reference_image) {
       result.diagnostics.append(reference_image.diagnostics());
+      s.diagnostics = reference_image.diagnostics();
       result.reference_missing = true;
       any_error = true;
     } else {
