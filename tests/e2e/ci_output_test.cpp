@@ -39,9 +39,11 @@ TEST(JunitReport, HasATestcasePerTaskAndSceneWithFailuresErrorsAndAttachments) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const std::string xml = read_file(junit).value_or("");
   ASSERT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0), 0u) << xml;
-  // Four build testcases; the scenes of three built tasks; gamma's build errs.
+  // Four build testcases and the scenes; gamma's build errs, so its scenes
+  // are skipped.
   EXPECT_EQ(occurrences(xml, "name=\"build\""), 4);
   EXPECT_EQ(occurrences(xml, "<error type=\"error\""), 1);
+  EXPECT_GT(occurrences(xml, "<skipped "), 0);
   EXPECT_NE(xml.find("undeclared identifier"), std::string::npos);
   const int failures = occurrences(xml, "<failure ");
   EXPECT_GT(failures, 0);

@@ -70,7 +70,8 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
 // JUnit XML for CI servers: per task a testcase "build" (an <error> when it
 // does not build, with the compile messages) and a testcase per scene (a
 // <failure> with the hint or what differs, and GitLab's [[ATTACHMENT|path]]
-// naming the diff image in <system-out>).
+// naming the diff image in <system-out>; an <error> with the messages that
+// say why when it was not rendered; <skipped> when its task does not build).
 std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images);
 
 // GitHub Actions workflow commands, one line per compile message

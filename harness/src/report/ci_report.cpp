@@ -78,7 +78,7 @@ std::string markdown_cell(std::string_view text) {
 
 std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images) {
   // One testcase per task for building it, and one per scene.
-  int tests = 0, failures = 0, errors = 0;
+  int tests = 0, failures = 0, errors = 0, skipped = 0;
   std::ostringstream cases;
   for (const auto& task : result.tasks) {
     const TaskSpec* spec = sheet.find_task(task.task_id);
@@ -95,11 +95,20 @@ std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const I
     }
     cases << "</testcase>\n";
     for (const auto& scene : task.scenes) {
-      if (!scene.rendered) continue;
       ++tests;
       cases << "    <testcase classname=\"" << xml(suite) << "\" name=\"" << xml(scene.scene_id)
             << "\">";
-      if (!scene.passed) {
+      if (!scene.rendered && scene.diagnostics.empty() && !built) {
+        // No scene of a task that does not build is tried; its build
+        // testcase has the error, the scenes are there to keep the count.
+        ++skipped;
+        cases << "<skipped message=\"not rendered: the task does not build\"/>";
+      } else if (!scene.rendered) {
+        ++errors;
+        cases << "<error type=\"render\" message=\""
+              << xml("not rendered: " + not_rendered_reason(scene)) << "\">"
+              << xml(scene.diagnostics.to_string()) << "</error>";
+      } else if (!scene.passed) {
         ++failures;
         std::string message =
             scene.mistake ? scene.mistake->hint : describe_difference(scene, tolerance);
@@ -119,7 +128,8 @@ std::string junit_xml(const CheckResult& result, const SheetSpec& sheet, const I
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"shadergrade\" tests=\""
       << tests << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n"
       << "  <testsuite name=\"" << xml(result.sheet_id) << "\" tests=\"" << tests
-      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
+      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\"" << skipped
+      << "\">\n";
   // What rendered, as JUnit's testsuite properties.
   if (!result.renderer.empty()) {
     out << "    <properties>\n"

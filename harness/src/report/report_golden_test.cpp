@@ -217,13 +217,16 @@ SceneResult failing(const std::string& id, const Image& student, std::int64_t di
   return s;
 }
 
-SceneResult unrendered(const std::string& id) {
+// Not rendered, with the messages that say why (none when its task did
+// not build), as the pipeline keeps them.
+SceneResult unrendered(const std::string& id, const Diagnostics& why = {}) {
   SceneResult s = passing(id);
   s.rendered = false;
   s.passed = false;
   s.reference.reset();
   s.student = Image();
   s.comparison = Comparison{};
+  s.diagnostics = why;
   return s;
 }
 
@@ -295,9 +298,11 @@ CheckResult with_failures(const fs::path& gamma_source) {
   gamma.scenes = {unrendered("ball"), unrendered("plane")};
 
   TaskResult toon = task("toon", Verdict::fail, 5.0 / 3);
-  toon.diagnostics.error("", 0, "OpenGL reported GL_INVALID_OPERATION while drawing scene 'plane'");
+  Diagnostics draw_error;
+  draw_error.error("", 0, "OpenGL reported GL_INVALID_OPERATION while drawing scene 'plane'");
+  toon.diagnostics.append(draw_error);
   const SceneResult cube = failing("cube", lit_disc(0.65), 2380, {10, 10, 89, 89}, -0.09, 0.061);
-  toon.scenes = {passing("ball"), cube, unrendered("plane")};
+  toon.scenes = {passing("ball"), cube, unrendered("plane", draw_error)};
   return result_of({phong, gamma, toon});
 }
 

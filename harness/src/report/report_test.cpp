@@ -690,3 +690,44 @@ TEST(HtmlPage, ShowsNoImageOfAHiddenSceneAndSaysWhatItShows) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+// phong renders one scene and fails to render another; gamma does not
+// build, so its scene is not tried.
+CheckResult with_unrendered_scenes() {
+  CheckResult r = sample_result();
+  TaskResult& phong = r.tasks[0];
+  phong.verdict = Verdict::fail;
+  phong.points = 5;
+  SceneResult plane;
+  plane.scene_id = "plane";
+  plane.diagnostics.error("", 0, "OpenGL reported GL_INVALID_OPERATION while drawing");
+  phong.diagnostics.append(plane.diagnostics);
+  phong.scenes.push_back(plane);
+  SceneResult ball;
+  ball.scene_id = "ball";
+  r.tasks[1].scenes = {ball};
+  return r;
+}
+
+TEST(JunitXml, ASceneThatWasNotRenderedIsAnErrorWithItsMessage) {
+  const std::string xml = junit_xml(with_unrendered_scenes(), SheetSpec{}, {});
+  EXPECT_NE(xml.find("<testcase classname=\"sheet1.phong\" name=\"plane\"><error type=\"render\" "
+                     "message=\"not rendered: OpenGL reported GL_INVALID_OPERATION while "
+                     "drawing\">error: OpenGL reported GL_INVALID_OPERATION while drawing"),
+            std::string::npos)
+      << xml;
+  // The scene of a task that does not build is there, skipped: the build
+  // testcase has the error.
+  EXPECT_NE(xml.find("<testcase classname=\"sheet1.gamma\" name=\"ball\"><skipped "
+                     "message=\"not rendered: the task does not build\"/></testcase>"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("tests=\"5\" failures=\"0\" errors=\"2\" skipped=\"1\""), std::string::npos)
+      << xml;
+}
+
+}  // namespace
+}  // namespace sg

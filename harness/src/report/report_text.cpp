@@ -39,6 +39,13 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
   return task.task_id + "/" + scene.scene_id;
 }
 
+std::string not_rendered_reason(const SceneResult& scene) {
+  if (scene.diagnostics.empty()) return "see the task's messages";
+  std::string out;
+  for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
+  return out;
+}
+
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance) {
   const Comparison& c = scene.comparison;
   return "mean FLIP " + format("%.4f", c.stats.mean) + " (limit " +

@@ -31,6 +31,11 @@ std::string with_thousands(std::int64_t n);
 // "task/scene": the key of a scene's images in an ImageIndex.
 std::string scene_key(const TaskResult& task, const SceneResult& scene);
 
+// Why a scene that was not rendered has no render, in a line: its own
+// messages, or where it has none (its task did not build, so no scene was
+// tried) a pointer to the task's.
+std::string not_rendered_reason(const SceneResult& scene);
+
 // "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ..."
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance);
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <testsuites name="shadergrade" tests="11" failures="1" errors="1">
-  <testsuite name="sheet3" tests="11" failures="1" errors="1">
+  <testsuite name="sheet3" tests="11" failures="1" errors="1" skipped="0">
     <properties>
       <property name="renderer" value="llvmpipe (LLVM 15.0.6, 256 bits); OpenGL 4.5 (Core Profile) Mesa 22.3.6"/>
       <property name="backend" value="egl"/>
