@@ -181,7 +181,7 @@ std::string github_step_summary(const CheckResult& result, const SheetSpec& shee
   for (const auto& task : result.tasks) {
     out << "| " << markdown_cell(task.task_id) << " | " << verdict_name(task.verdict) << " | "
         << points(task.points) << " / " << points(task.max_points) << " | ";
-    if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
+    if ((task.verdict == Verdict::pass || task.verdict == Verdict::fail) && any_rendered(task)) {
       out << task.scenes_passed() << " / " << task.scenes.size();
     }
     out << " |\n";

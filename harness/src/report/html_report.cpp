@@ -33,6 +33,7 @@ struct Words {
   const char* show_reference;
   const char* points;
   const char* scenes_pass;
+  const char* no_scene_rendered;
   const char* total;
   const char* every_task_passes;
   const char* known_mistake;
@@ -51,6 +52,7 @@ const Words kEnglish = {"Your render",
                         "reference",
                         "points",
                         "scenes pass",
+                        "no scene rendered",
                         "Total",
                         "Every task passes.",
                         "Known mistake",
@@ -69,6 +71,7 @@ const Words kGerman = {
     "Referenz",
     "Punkte",
     "Szenen bestanden",
+    "keine Szene gerendert",
     "Gesamt",
     "Alle Aufgaben bestanden.",
     "Bekannter Fehler",
@@ -343,7 +346,9 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
         << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
         << verdict_name(task.verdict) << "</span> <span>" << points(task.points) << " / "
         << points(task.max_points) << " " << words.points << "</span>";
-    if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
+    if (!any_rendered(task)) {
+      out << " <span class=task-title>" << words.no_scene_rendered << "</span>";
+    } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << " <span class=task-title>" << task.scenes_passed() << " / " << task.scenes.size()
           << " " << words.scenes_pass << "</span>";
     }

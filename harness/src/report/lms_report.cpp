@@ -38,7 +38,7 @@ std::string shortened(std::string text, std::size_t limit) {
 // build, whose scenes were not compared.
 std::string verdict_line(const TaskResult& task) {
   std::string line = verdict_name(task.verdict);
-  if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
+  if ((task.verdict == Verdict::pass || task.verdict == Verdict::fail) && any_rendered(task)) {
     line += ": " + std::to_string(task.scenes_passed()) + " of " +
             std::to_string(task.scenes.size()) + " scenes pass";
   }

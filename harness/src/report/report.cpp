@@ -338,7 +338,9 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     verdict.resize(8, ' ');
     out << "  " << style("1", id) << style(verdict_color(task.verdict), verdict)
         << points(task.points) << " / " << points(task.max_points) << " points";
-    if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
+    if (!any_rendered(task)) {
+      out << "   " << (options.german ? "keine Szene gerendert" : "no scene rendered");
+    } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << "   " << task.scenes_passed() << " of " << task.scenes.size() << " scenes";
     }
     const std::string title =

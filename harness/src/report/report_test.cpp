@@ -731,3 +731,39 @@ TEST(JunitXml, ASceneThatWasNotRenderedIsAnErrorWithItsMessage) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(NoSceneRendered, IsSaidInsteadOfACountOfNothing) {
+  // gamma does not build: its scene is not rendered. phong has no scene at all.
+  CheckResult r = with_unrendered_scenes();
+  TaskResult empty = r.tasks[0];
+  empty.task_id = "toon";
+  empty.verdict = Verdict::timeout;
+  empty.points = 0;
+  empty.scenes.clear();
+  r.tasks.push_back(empty);
+  const std::string text = terminal_report(r, SheetSpec{}, {}, {});
+  EXPECT_NE(text.find("gamma  ERROR   0 / 10 points   no scene rendered   Gamma"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("toon   TIMEOUT 0 / 10 points   no scene rendered"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("phong  FAIL    5 / 10 points   1 of 2 scenes"), std::string::npos) << text;
+  const std::string html = html_report(r, SheetSpec{}, {}, {});
+  EXPECT_NE(html.find("<span class=task-title>no scene rendered</span>"), std::string::npos)
+      << html;
+  const nlohmann::json j = gradescope_results(r, SheetSpec{}, {});
+  EXPECT_EQ(j["tests"][1]["output"].get<std::string>().rfind("error: no scene rendered\n", 0), 0u)
+      << j["tests"][1]["output"];
+  EXPECT_EQ(j["tests"][2]["output"].get<std::string>().rfind("timeout: no scene rendered\n", 0), 0u)
+      << j["tests"][2]["output"];
+  for (const std::string& out : {text, html, j.dump()}) {
+    EXPECT_EQ(out.find("0 of 0"), std::string::npos) << out;
+    EXPECT_EQ(out.find("0 / 0 "), std::string::npos) << out;
+  }
+}
+
+}  // namespace
+}  // namespace sg

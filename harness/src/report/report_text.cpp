@@ -1,5 +1,6 @@
 #include "report_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -68,6 +69,12 @@ bool is_selected(const SceneResult& scene, SceneSelection selection) {
 
 }  // namespace
 
+bool any_rendered(const TaskResult& task, SceneSelection selection) {
+  return std::any_of(task.scenes.begin(), task.scenes.end(), [selection](const SceneResult& s) {
+    return s.rendered && is_selected(s, selection);
+  });
+}
+
 Verdict selection_verdict(const TaskResult& task, SceneSelection selection) {
   if (selection == SceneSelection::all) return task.verdict;
   if (task.verdict != Verdict::pass && task.verdict != Verdict::fail) return task.verdict;
@@ -87,7 +94,12 @@ std::string task_details(const TaskResult& task, const Tolerance& tolerance,
     passed += scene.passed ? 1 : 0;
   }
   std::ostringstream output;
-  output << verdict_name(selection_verdict(task, selection)) << ": " << passed << " of " << count << " scenes pass\n";
+  output << verdict_name(selection_verdict(task, selection)) << ": ";
+  if (any_rendered(task, selection)) {
+    output << passed << " of " << count << " scenes pass\n";
+  } else {
+    output << "no scene rendered\n";
+  }
   if (selection != SceneSelection::hidden_only) {
     for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
   }

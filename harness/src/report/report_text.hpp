@@ -51,6 +51,12 @@ enum class SceneSelection { all, public_only, hidden_only };
 std::string task_details(const TaskResult& task, const Tolerance& tolerance,
                          const ImageIndex& images, SceneSelection selection = SceneSelection::all);
 
+// Whether any of the selected scenes was rendered. Where none was (the task
+// does not build, or ran out of time or crashed before one was done), a
+// count of passing scenes, "0 of 0", says nothing: the reports say "no
+// scene rendered" instead.
+bool any_rendered(const TaskResult& task, SceneSelection selection = SceneSelection::all);
+
 // The verdict of the selected scenes alone, so that what is shown of the
 // public scenes says nothing of the hidden ones: for a task that rendered
 // (pass or fail), pass when each selected scene passes; otherwise the
