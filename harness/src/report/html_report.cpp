@@ -34,6 +34,7 @@ struct Words {
   const char* points;
   const char* scenes_pass;
   const char* no_scene_rendered;
+  const char* not_rendered;
   const char* total;
   const char* every_task_passes;
   const char* known_mistake;
@@ -53,6 +54,7 @@ const Words kEnglish = {"Your render",
                         "points",
                         "scenes pass",
                         "no scene rendered",
+                        "Not rendered",
                         "Total",
                         "Every task passes.",
                         "Known mistake",
@@ -72,6 +74,7 @@ const Words kGerman = {
     "Punkte",
     "Szenen bestanden",
     "keine Szene gerendert",
+    "Nicht gerendert",
     "Gesamt",
     "Alle Aufgaben bestanden.",
     "Bekannter Fehler",
@@ -185,6 +188,10 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
          esc(scene.scene_id);
   if (!scene.description.empty()) out += " <small>" + esc(scene.description) + "</small>";
   out += "</h3>\n";
+  if (!scene.rendered) {
+    return out + "<p class=difference>" + esc(words.not_rendered) + ": " +
+           esc(not_rendered_reason(scene, german)) + "</p>\n</article>\n";
+  }
   if (!scene.passed && scene.mistake) {
     // The hint in full once per task; later scenes name the scene that showed it.
     const auto shown = std::find_if(hinted.begin(), hinted.end(),
@@ -359,7 +366,12 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     std::vector<const SceneResult*> passing_without_images;
     for (const auto& scene : task.scenes) {
       any_hidden = any_hidden || scene.hidden;
-      if (!scene.rendered) continue;
+      if (!scene.rendered) {
+        if (listed_as_not_rendered(task, scene)) {
+          out << scene_card(task, scene, tolerance, nullptr, words, german, hinted);
+        }
+        continue;
+      }
       // A hidden scene's images would show it to the student (check
       // --conceal-hidden writes none); its verdict and figures are shown.
       auto it = images.find(scene_key(task, scene));

@@ -352,12 +352,17 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     // Known mistakes whose hint this task has shown, and the scene that showed it.
     std::vector<std::pair<std::string, std::string>> hinted;
     for (const auto& scene : task.scenes) {
-      if (!scene.rendered) continue;
+      if (!scene.rendered && !listed_as_not_rendered(task, scene)) continue;
       if (scene.passed && !options.verbose) continue;
       const char* mark = scene.passed ? "ok  " : "FAIL";
       out << "    " << style(scene.passed ? "32" : "31", mark) << " " << scene.scene_id;
       if (!scene.description.empty()) out << style("2", " (" + scene.description + ")");
       out << "\n";
+      if (!scene.rendered) {
+        out << "         " << (options.german ? "nicht gerendert: " : "not rendered: ")
+            << not_rendered_reason(scene, options.german) << "\n";
+        continue;
+      }
       if (!scene.passed && scene.mistake) {
         // The hint in full once per task; later scenes only point back to
         // the scene that showed it.

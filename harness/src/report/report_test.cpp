@@ -767,3 +767,34 @@ TEST(NoSceneRendered, IsSaidInsteadOfACountOfNothing) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(NotRendered, AnUnrenderedSceneIsListedWithWhy) {
+  const CheckResult r = with_unrendered_scenes();
+  const std::string why = "OpenGL reported GL_INVALID_OPERATION while drawing";
+  const std::string text = terminal_report(r, SheetSpec{}, {}, {});
+  EXPECT_NE(text.find("    FAIL plane\n         not rendered: " + why + "\n"), std::string::npos)
+      << text;
+  TerminalOptions german;
+  german.german = true;
+  EXPECT_NE(terminal_report(r, SheetSpec{}, {}, german).find("nicht gerendert: " + why),
+            std::string::npos);
+  const std::string html = html_report(r, SheetSpec{}, {}, {});
+  EXPECT_NE(html.find("<article class=\"scene fail\" id=\"phong-plane\"><h3><span "
+                      "class=mark>FAIL</span> plane</h3>\n<p class=difference>Not rendered: " +
+                      why + "</p>\n</article>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(gradescope_results(r, SheetSpec{}, {})["tests"][0]["output"].get<std::string>().find(
+                "FAIL plane: not rendered: " + why + "\n"),
+            std::string::npos);
+  // The scene of a task that does not build is not listed: the task's line
+  // and messages say it all.
+  EXPECT_EQ(text.find("FAIL ball"), std::string::npos) << text;
+  EXPECT_EQ(html.find("id=\"gamma-ball\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sg

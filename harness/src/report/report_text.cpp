@@ -40,8 +40,10 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
   return task.task_id + "/" + scene.scene_id;
 }
 
-std::string not_rendered_reason(const SceneResult& scene) {
-  if (scene.diagnostics.empty()) return "see the task's messages";
+std::string not_rendered_reason(const SceneResult& scene, bool german) {
+  if (scene.diagnostics.empty()) {
+    return german ? "siehe die Meldungen der Aufgabe" : "see the task's messages";
+  }
   std::string out;
   for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
   return out;
@@ -75,6 +77,10 @@ bool any_rendered(const TaskResult& task, SceneSelection selection) {
   });
 }
 
+bool listed_as_not_rendered(const TaskResult& task, const SceneResult& scene) {
+  return !scene.rendered && (!scene.diagnostics.empty() || any_rendered(task));
+}
+
 Verdict selection_verdict(const TaskResult& task, SceneSelection selection) {
   if (selection == SceneSelection::all) return task.verdict;
   if (task.verdict != Verdict::pass && task.verdict != Verdict::fail) return task.verdict;
@@ -104,7 +110,12 @@ std::string task_details(const TaskResult& task, const Tolerance& tolerance,
     for (const auto& d : task.diagnostics) output << d.to_string() << "\n";
   }
   for (const auto& scene : task.scenes) {
-    if (!scene.rendered || !selected(scene)) continue;
+    if (!selected(scene)) continue;
+    if (listed_as_not_rendered(task, scene)) {
+      output << "FAIL " << scene.scene_id << ": not rendered: " << not_rendered_reason(scene)
+             << "\n";
+    }
+    if (!scene.rendered) continue;
     output << (scene.passed ? "pass " : "FAIL ") << scene.scene_id << ": ";
     if (!scene.passed && scene.mistake) output << scene.mistake->hint << " ";
     if (!scene.passed) output << describe_difference(scene, tolerance) << " ";

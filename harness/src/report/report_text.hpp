@@ -34,7 +34,13 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene);
 // Why a scene that was not rendered has no render, in a line: its own
 // messages, or where it has none (its task did not build, so no scene was
 // tried) a pointer to the task's.
-std::string not_rendered_reason(const SceneResult& scene);
+std::string not_rendered_reason(const SceneResult& scene, bool german = false);
+
+// Whether the reports list a scene as not rendered: one that was tried, in
+// a task that rendered others or with messages of its own. A task that
+// does not build tries none; its line says "no scene rendered", and its
+// messages why.
+bool listed_as_not_rendered(const TaskResult& task, const SceneResult& scene);
 
 // "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ..."
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance);
