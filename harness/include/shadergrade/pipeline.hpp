@@ -32,6 +32,7 @@ namespace sg {
 struct MistakeMatch {
   std::string id;  // a catalogue id, or several joined by '+' ("blinn+specular-not-gated")
   std::string title;
+  std::string title_de;  // "" where the catalogue has none: the German reports use `title`
   std::string hint;
   std::string hint_de;
   double mean_error = 0;  // mean FLIP of the student's render against the mistake's

@@ -318,6 +318,7 @@ struct MistakeSpec {
   std::string task;
   std::string id;
   std::string title;
+  std::string title_de;  // "" where the catalogue has none: the German reports use `title`
   std::string hint;
   std::string hint_de;
   std::filesystem::path dir;  // holds <task>.vert and <task>.frag (the task's file names)

@@ -225,6 +225,7 @@ namespace {
 
 const char* const kCountWords[] = {"", "one", "two", "three"};
 const char* const kCountWordsDe[] = {"", "einem", "zwei", "drei"};
+const char* const kCountWordsDeNominative[] = {"", "ein", "zwei", "drei"};
 
 // The match of one catalogued mistake, or of several at once (their ids
 // joined by '+'), by the comparison of the student's render with theirs.
@@ -238,6 +239,7 @@ MistakeMatch combined_match(const std::vector<const MistakeSpec*>& parts, const 
   }
   if (parts.size() == 1) {
     m.title = parts[0]->title;
+    m.title_de = parts[0]->title_de;
     m.hint = parts[0]->hint;
     m.hint_de = parts[0]->hint_de;
     return m;
@@ -257,9 +259,15 @@ MistakeMatch combined_match(const std::vector<const MistakeSpec*>& parts, const 
   m.title = count + " known mistakes: " + titles;
   m.hint = "Your image matches a render with " + count + " known mistakes at once: " + titles +
            "." + hints;
+  // Each part's German title where the catalogue has one, else its English one.
   std::string titles_de;
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    titles_de.append(i == 0 ? "" : "; und ").append(parts[i]->title);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const MistakeSpec& part = *parts[i];
+    titles_de.append(i == 0 ? "" : "; und ")
+        .append(part.title_de.empty() ? part.title : part.title_de);
+  }
+  const std::string count_de_nominative = n < 4 ? kCountWordsDeNominative[n] : std::to_string(n);
+  m.title_de = count_de_nominative + " bekannte Fehler: " + titles_de;
   m.hint_de = "Ihr Bild entspricht einem Rendering mit " + count_de +
               " bekannten Fehlern zugleich: " + titles_de + "." + hints_de;
   return m;
@@ -415,8 +423,12 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
       if (!best) continue;
       // Its title says what was seen, beside the other parts'.
       MistakeSpec seen = *signed_mistake;
+      // A German title only where the catalogue has one: else the English
+      // title with its English addition stands in for it.
       if (falloff) {
         seen.title += " (recognised by how it dims the light with distance)";
+        if (!seen.title_de.empty())
+          seen.title_de += " (erkannt daran, wie es das Licht mit der Entfernung abschwächt)";
       } else {
         std::ostringstream factor;
         factor.precision(2);
@@ -424,6 +436,7 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
         seen.title += " (about ×" + factor.str() + ")";
         std::string german = factor.str();
         std::replace(german.begin(), german.end(), '.', ',');
+        if (!seen.title_de.empty()) seen.title_de += " (etwa ×" + german + ")";
         seen.hint += " Here the light is about ×" + factor.str() + " of the sheet's.";
         seen.hint_de += " Hier ist das Licht etwa ×" + german + " des Lichts des Blatts.";
       }
@@ -504,18 +517,21 @@ void settle_equal_matches(std::vector<SceneResult>& scenes) {
       if (count > best_count) best = i, best_count = count;
     }
     MistakeMatch chosen = all[best];
-    std::string others;
+    std::string others, others_de;
     for (std::size_t i = 0; i < all.size(); ++i) {
       if (i == best) continue;
       chosen.drawn_the_same.push_back(all[i]);
       others.append(others.empty() ? "" : "; or ").append(all[i].title);
+      others_de.append(others_de.empty() ? "" : "; oder ")
+          .append(all[i].title_de.empty() ? all[i].title : all[i].title_de);
     }
     // The student is told that the image alone cannot decide here.
     chosen.hint.append(" On this scene a render with another mistake looks the same: ")
         .append(others)
         .append(".");
-    chosen.hint_de.append(" In dieser Szene sieht ein Rendering mit einem anderen Fehler gleich aus: ")
-        .append(others)
+    chosen.hint_de
+        .append(" In dieser Szene sieht ein Rendering mit einem anderen Fehler gleich aus: ")
+        .append(others_de)
         .append(".");
     scene.mistake = std::move(chosen);
   }

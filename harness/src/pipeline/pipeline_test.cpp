@@ -96,6 +96,22 @@ TEST(SettleEqualMatches, TheOtherScenesDecideATie) {
   EXPECT_FALSE(scenes[3].mistake);
 }
 
+TEST(SettleEqualMatches, TheGermanHintNamesTheOthersByTheirGermanTitles) {
+  MistakeMatch tie = match_of("blinn", 0.001);
+  MistakeMatch other = match_of("view-reversed", 0.001);
+  other.title = "view vector reversed";
+  other.title_de = "Blickvektor umgekehrt";
+  tie.drawn_the_same.push_back(other);
+  std::vector<SceneResult> scenes{failing_scene("only", tie)};
+  settle_equal_matches(scenes);
+  EXPECT_NE(scenes[0].mistake->hint.find("looks the same: view vector reversed."),
+            std::string::npos)
+      << scenes[0].mistake->hint;
+  EXPECT_NE(scenes[0].mistake->hint_de.find("gleich aus: Blickvektor umgekehrt."),
+            std::string::npos)
+      << scenes[0].mistake->hint_de;
+}
+
 TEST(SettleEqualMatches, WithNothingToDecideTheFirstStays) {
   MistakeMatch tie = match_of("blinn", 0.001);
   tie.drawn_the_same.push_back(match_of("view-reversed", 0.001));

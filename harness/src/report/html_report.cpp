@@ -204,7 +204,7 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
     } else {
       out += "<p class=hint><b>" + esc(std::string(words.same_mistake) + " ") + "<a href=\"#" +
              esc(task.task_id + "-" + shown->second) + "\">" + esc(shown->second) + "</a>:</b> " +
-             esc(scene.mistake->title) + "</p>\n";
+             esc(mistake_title(*scene.mistake, german)) + "</p>\n";
     }
   }
   if (!scene.passed)

@@ -377,7 +377,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                 ? hint
                 : (options.german ? "Derselbe bekannte Fehler wie in " + shown->second + ": "
                                   : "Same known mistake as in " + shown->second + ": ") +
-                      scene.mistake->title + ".";
+                      mistake_title(*scene.mistake, options.german) + ".";
         out << "         " << style("33", text) << "\n";
         if (shown == hinted.end()) hinted.emplace_back(scene.mistake->id, scene.scene_id);
       }

@@ -234,6 +234,7 @@ MistakeMatch not_renormalised() {
   MistakeMatch m;
   m.id = "not-renormalised";
   m.title = "interpolated normal not renormalised";
+  m.title_de = "interpolierte Normale nicht neu normiert";
   m.hint =
       "Your image matches a render where the interpolated normal is not renormalised: "
       "normalize(vNormal) in the fragment shader before you light with it.";

@@ -163,6 +163,7 @@ TEST(TerminalReport, NamesAKnownMistakeOnceAndPointsBackToIt) {
   SceneResult first = failing_scene(-0.1, {5, 5, 30, 20});
   first.mistake = MistakeMatch{"not-renormalised",
                                "interpolated normal not renormalised",
+                               "",
                                "Your image matches a render where the interpolated normal is not "
                                "renormalised. Normalise N in the fragment shader.",
                                "",
@@ -204,6 +205,7 @@ CheckResult result_with_a_known_mistake() {
   knot.scene_id = "knot";
   knot.mistake = MistakeMatch{"not-renormalised",
                               "interpolated normal not renormalised",
+                              "",
                               "Normalise N in the fragment shader.",
                               "",
                               0.001,
@@ -794,6 +796,43 @@ TEST(NotRendered, AnUnrenderedSceneIsListedWithWhy) {
   // and messages say it all.
   EXPECT_EQ(text.find("FAIL ball"), std::string::npos) << text;
   EXPECT_EQ(html.find("id=\"gamma-ball\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(GermanReport, NamesAKnownMistakeByItsGermanTitleWhereItHasOne) {
+  CheckResult r = result_with_a_known_mistake();
+  for (auto& scene : r.tasks[0].scenes) {
+    if (scene.mistake) scene.mistake->title_de = "interpolierte Normale nicht neu normiert";
+  }
+  TerminalOptions german;
+  german.german = true;
+  const std::string text = terminal_report(r, SheetSpec{}, {}, german);
+  EXPECT_NE(
+      text.find("Derselbe bekannte Fehler wie in knot: interpolierte Normale nicht neu normiert."),
+      std::string::npos)
+      << text;
+  HtmlOptions html_german;
+  html_german.language = "de";
+  const std::string html = html_report(r, SheetSpec{}, {}, html_german);
+  EXPECT_NE(html.find("knot</a>:</b> interpolierte Normale nicht neu normiert</p>"),
+            std::string::npos)
+      << html;
+  // In English, and in German where the catalogue has no German title, the English one.
+  EXPECT_NE(terminal_report(r, SheetSpec{}, {}, {})
+                .find("Same known mistake as in knot: interpolated normal not renormalised."),
+            std::string::npos);
+  for (auto& scene : r.tasks[0].scenes) {
+    if (scene.mistake) scene.mistake->title_de.clear();
+  }
+  EXPECT_NE(
+      terminal_report(r, SheetSpec{}, {}, german)
+          .find("Derselbe bekannte Fehler wie in knot: interpolated normal not renormalised."),
+      std::string::npos);
 }
 
 }  // namespace

@@ -49,6 +49,10 @@ std::string not_rendered_reason(const SceneResult& scene, bool german) {
   return out;
 }
 
+const std::string& mistake_title(const MistakeMatch& mistake, bool german) {
+  return german && !mistake.title_de.empty() ? mistake.title_de : mistake.title;
+}
+
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance) {
   const Comparison& c = scene.comparison;
   return "mean FLIP " + format("%.4f", c.stats.mean) + " (limit " +

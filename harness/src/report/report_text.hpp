@@ -42,6 +42,10 @@ std::string not_rendered_reason(const SceneResult& scene, bool german = false);
 // messages why.
 bool listed_as_not_rendered(const TaskResult& task, const SceneResult& scene);
 
+// A known mistake's title in the report's language: the German one where
+// the catalogue has it, else the English one.
+const std::string& mistake_title(const MistakeMatch& mistake, bool german);
+
 // "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ..."
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance);
 

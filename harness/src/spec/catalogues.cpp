@@ -99,10 +99,10 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
   // A student kit ships the catalogue and the mistakes' baked images but not
   // their shaders (each is nearly a solution), so the folders may be absent.
   toml::table root;
-  auto entries = read_entries(file, "mistake",
-                              {"task", "id", "title", "hint", "hint_de", "shaders", "textures",
-                               "signature"},
-                              {"hint"}, /*require_shaders=*/false, root);
+  auto entries = read_entries(
+      file, "mistake",
+      {"task", "id", "title", "title_de", "hint", "hint_de", "shaders", "textures", "signature"},
+      {"hint"}, /*require_shaders=*/false, root);
   if (!entries) return entries.diagnostics();
   std::vector<MistakeSpec> out;
   Diagnostics diagnostics;
@@ -112,6 +112,7 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
     m.task = e.task;
     m.id = e.id;
     m.title = e.title;
+    m.title_de = (*e.table)["title_de"].value_or(std::string());
     m.hint = (*e.table)["hint"].value_or(std::string());
     m.hint_de = (*e.table)["hint_de"].value_or(std::string());
     m.dir = e.dir;

@@ -214,6 +214,31 @@ TEST(Mistakes, TheCourseCatalogueLoadsAndEveryEntryHasShaders) {
   }
 }
 
+TEST(Mistakes, AnEntryMayHaveAGermanTitle) {
+  const auto dir = std::filesystem::temp_directory_path() / "sg-title-de-test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "mistakes.toml";
+  std::ofstream(file) << R"([[mistake]]
+task = "phong"
+id = "ambient-missing"
+title = "ambient term missing"
+title_de = "Ambient-Anteil fehlt"
+hint = "add the ambient term"
+
+[[mistake]]
+task = "phong"
+id = "blinn"
+title = "Blinn half vector"
+hint = "use (R·V)^n"
+)";
+  auto mistakes = load_mistakes(file);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
+  ASSERT_EQ(mistakes->size(), 2u);
+  EXPECT_EQ((*mistakes)[0].title_de, "Ambient-Anteil fehlt");
+  EXPECT_EQ((*mistakes)[1].title_de, "");
+}
+
 TEST(Mistakes, ASignatureMustBeOneTheHarnessKnows) {
   const auto dir = std::filesystem::temp_directory_path() / "sg-signature-test";
   std::filesystem::create_directories(dir);
