@@ -38,7 +38,7 @@ struct TerminalOptions {
   bool color = false;
   bool verbose = false;  // also list the statistics of passing scenes
   bool quiet = false;    // only the tasks' lines, their compile messages and the total
-  bool german = false;   // task titles and hints in German
+  bool german = false;   // task and mistake titles, hints and labels in German
 };
 
 // The table a student reads: a line per task with verdict and points, per
@@ -54,7 +54,7 @@ nlohmann::json gradescope_results(const CheckResult& result, const SheetSpec& sh
                                   const ImageIndex& images);
 
 struct HtmlOptions {
-  std::string language = "en";  // "de": task titles, hints and labels in German
+  std::string language = "en";  // "de": task and mistake titles, hints and labels in German
 };
 
 // One self-contained page (style, script and images inline): per task its

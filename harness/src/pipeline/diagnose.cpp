@@ -268,7 +268,7 @@ MistakeMatch combined_match(const std::vector<const MistakeSpec*>& parts, const 
   }
   const std::string count_de_nominative = n < 4 ? kCountWordsDeNominative[n] : std::to_string(n);
   m.title_de = count_de_nominative + " bekannte Fehler: " + titles_de;
-  m.hint_de = "Ihr Bild entspricht einem Rendering mit " + count_de +
+  m.hint_de = "Dein Bild entspricht einem Rendering mit " + count_de +
               " bekannten Fehlern zugleich: " + titles_de + "." + hints_de;
   return m;
 }

@@ -41,6 +41,16 @@ struct Words {
   const char* same_mistake;
   const char* passing_scenes;
   const char* hidden_note;
+  const char* pass_mark;
+  const char* fail_mark;
+  const char* alt_student;    // "... of <scene>"
+  const char* alt_reference;  // "... of <scene>"
+  const char* alt_heatmap;    // "... of <scene>"
+  const char* alt_wipe_student;
+  const char* alt_wipe_reference;
+  const char* error;  // a message's severity
+  const char* warning;
+  const char* note;
 };
 
 const Words kEnglish = {"Your render",
@@ -61,14 +71,24 @@ const Words kEnglish = {"Your render",
                         "Same known mistake as in",
                         "Passing scenes",
                         "Hidden scenes are graded with the others and listed here without their "
-                        "images."};
+                        "images.",
+                        "ok",
+                        "FAIL",
+                        "student render of",
+                        "reference render of",
+                        "FLIP heat map of",
+                        "yours",
+                        "reference",
+                        "error",
+                        "warning",
+                        "note"};
 const Words kGerman = {
     "Dein Bild",
     "Referenz",
     "Unterschied (FLIP-Heatmap)",
     "0: gleich",
     "1: sehr verschieden",
-    "Ziehen, um zwischen deinem Bild (links) und der Referenz (rechts) zu wechseln",
+    "Zieh den Regler, um zwischen deinem Bild (links) und der Referenz (rechts) zu wechseln",
     "deins",
     "Referenz",
     "Punkte",
@@ -80,7 +100,29 @@ const Words kGerman = {
     "Bekannter Fehler",
     "Derselbe bekannte Fehler wie in",
     "Bestandene Szenen",
-    "Versteckte Szenen werden wie die anderen bewertet und hier ohne ihre Bilder aufgeführt."};
+    "Versteckte Szenen werden wie die anderen bewertet und hier ohne ihre Bilder aufgeführt.",
+    "ok",
+    "FALSCH",
+    "dein Bild von",
+    "Referenzbild von",
+    "FLIP-Heatmap von",
+    "dein Bild",
+    "Referenz",
+    "Fehler",
+    "Warnung",
+    "Hinweis"};
+
+const char* severity_label(Severity severity, const Words& words) {
+  switch (severity) {
+    case Severity::note:
+      return words.note;
+    case Severity::warning:
+      return words.warning;
+    case Severity::error:
+      return words.error;
+  }
+  return words.error;
+}
 
 const char* verdict_class(Verdict v) {
   switch (v) {
@@ -147,7 +189,8 @@ class SourceLines {
 
 // `with_source`: show the lines it points at (once for several messages
 // about the same line).
-std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source) {
+std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source,
+                            const Words& words) {
   // file:line:column as the terminal writes it (Diagnostic::to_string).
   std::string where = d.file.empty() ? "" : d.file;
   if (!where.empty() && d.line > 0) {
@@ -156,19 +199,20 @@ std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with
   }
   std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
   if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
-  out += "<span class=severity>" + std::string(severity_name(d.severity)) + "</span> ";
+  out += "<span class=severity>" + std::string(severity_label(d.severity, words)) + "</span> ";
   out += "<span class=message>" + esc(d.message) + "</span>";
   if (with_source) out += sources.excerpt(d.file, d.line);
   return out + "</div>\n";
 }
 
-std::string diagnostics_html(const Diagnostics& diagnostics, SourceLines& sources) {
+std::string diagnostics_html(const Diagnostics& diagnostics, SourceLines& sources,
+                             const Words& words) {
   std::string out;
   const std::vector<Diagnostic> all(diagnostics.begin(), diagnostics.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const bool last_about_line =
         i + 1 == all.size() || all[i + 1].file != all[i].file || all[i + 1].line != all[i].line;
-    out += diagnostic_html(all[i], sources, last_about_line);
+    out += diagnostic_html(all[i], sources, last_about_line, words);
   }
   return out;
 }
@@ -184,8 +228,8 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
                        std::vector<std::pair<std::string, std::string>>& hinted) {
   std::string out = std::string("<article class=\"scene ") + (scene.passed ? "pass" : "fail") +
                     "\" id=\"" + esc(task.task_id + "-" + scene.scene_id) + "\">";
-  out += std::string("<h3><span class=mark>") + (scene.passed ? "ok" : "FAIL") + "</span> " +
-         esc(scene.scene_id);
+  out += std::string("<h3><span class=mark>") + (scene.passed ? words.pass_mark : words.fail_mark) +
+         "</span> " + esc(scene.scene_id);
   if (!scene.description.empty()) out += " <small>" + esc(scene.description) + "</small>";
   out += "</h3>\n";
   if (!scene.rendered) {
@@ -214,25 +258,26 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
     const std::string reference = png_data_url(images->reference);
     const std::string heat = png_data_url(images->heatmap);
     out += "<div class=figures>" +
-           figure(student, words.student, "student render of " + scene.scene_id) +
-           figure(reference, words.reference, "reference render of " + scene.scene_id) +
-           figure(heat, words.heatmap, "FLIP heat map of " + scene.scene_id);
+           figure(student, words.student, std::string(words.alt_student) + " " + scene.scene_id) +
+           figure(reference, words.reference,
+                  std::string(words.alt_reference) + " " + scene.scene_id) +
+           figure(heat, words.heatmap, std::string(words.alt_heatmap) + " " + scene.scene_id);
     if (!heat.empty()) {
       out += "<div class=legend><div class=bar></div><span>" + esc(words.legend_same) +
              "</span><span>" + esc(words.legend_different) + "</span></div>";
     }
     out += "</div>\n";
     if (!student.empty() && !reference.empty()) {
-      out += "<div class=wipe><div class=stack><img class=under src=\"" + reference +
-             "\" alt=\"reference\"><img class=over src=\"" + student +
-             "\" alt=\"yours\"></div><label>" + esc(words.wipe) +
+      out += "<div class=wipe><div class=stack><img class=under src=\"" + reference + "\" alt=\"" +
+             esc(words.alt_wipe_reference) + "\"><img class=over src=\"" + student + "\" alt=\"" +
+             esc(words.alt_wipe_student) + "\"></div><label>" + esc(words.wipe) +
              " <input type=range min=0 max=100 value=50></label> <button type=button "
              "data-show=100>" +
              esc(words.show_student) + "</button> <button type=button data-show=0>" +
              esc(words.show_reference) + "</button></div>\n";
     }
   }
-  out += "<p class=stats>" + esc(scene_statistics(scene, tolerance)) + "</p>\n";
+  out += "<p class=stats>" + esc(scene_statistics(scene, tolerance, german)) + "</p>\n";
   return out + "</article>\n";
 }
 
@@ -332,14 +377,14 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
   out << "</p>\n<p class=total>" << words.total << ": " << score << " " << words.points;
   if (result.all_passed()) out << " &middot; " << words.every_task_passes;
   out << "</p>\n";
-  out << diagnostics_html(result.diagnostics, sources);
+  out << diagnostics_html(result.diagnostics, sources, words);
 
   out << "<nav><ul>";
   for (const auto& task : result.tasks) {
     out << "<li><a href=\"#task-" << esc(task.task_id) << "\"><span class=\"badge "
-        << verdict_class(task.verdict) << "\">" << verdict_name(task.verdict) << "</span> "
-        << esc(task.task_id) << " " << points(task.points) << "/" << points(task.max_points)
-        << "</a></li>";
+        << verdict_class(task.verdict) << "\">" << esc(verdict_label(task.verdict, german))
+        << "</span> " << esc(task.task_id) << " " << points(task.points) << "/"
+        << points(task.max_points) << "</a></li>";
   }
   out << "</ul></nav>\n";
 
@@ -351,8 +396,8 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
         german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
     out << "<section class=task id=\"task-" << esc(task.task_id) << "\"><h2>" << esc(task.task_id)
         << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
-        << verdict_name(task.verdict) << "</span> <span>" << points(task.points) << " / "
-        << points(task.max_points) << " " << words.points << "</span>";
+        << esc(verdict_label(task.verdict, german)) << "</span> <span>" << points(task.points)
+        << " / " << points(task.max_points) << " " << words.points << "</span>";
     if (!any_rendered(task)) {
       out << " <span class=task-title>" << words.no_scene_rendered << "</span>";
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
@@ -360,7 +405,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
           << " " << words.scenes_pass << "</span>";
     }
     out << "</h2>\n<p class=task-title>" << esc(title) << "</p>\n";
-    out << diagnostics_html(task.diagnostics, sources);
+    out << diagnostics_html(task.diagnostics, sources, words);
 
     std::vector<std::pair<std::string, std::string>> hinted;
     std::vector<const SceneResult*> passing_without_images;
@@ -387,7 +432,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
       for (const SceneResult* scene : passing_without_images) {
         out << "<li>" << esc(scene->scene_id);
         if (!scene->description.empty()) out << " (" << esc(scene->description) << ")";
-        out << " &middot; " << esc(scene_statistics(*scene, tolerance)) << "</li>";
+        out << " &middot; " << esc(scene_statistics(*scene, tolerance, german)) << "</li>";
       }
       out << "</ul>\n";
     }

@@ -73,11 +73,6 @@ const char* verdict_color(Verdict v) {
   }
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 }  // namespace
 
 namespace {
@@ -312,14 +307,80 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
   return out;
 }
 
+namespace {
+
+// The terminal report's own words; the messages (the compiler's, and what
+// differs in an image) stay English in both, as the README says.
+struct TerminalWords {
+  const char* student_folder;
+  const char* renderer;
+  const char* points;
+  const char* of;
+  const char* scenes;
+  const char* no_scene_rendered;
+  const char* pass_mark;  // as wide as fail_mark
+  const char* fail_mark;
+  const char* not_rendered;
+  const char* same_mistake;
+  const char* images;
+  const char* images_legend;
+  const char* total;
+  const char* every_task_passes;
+  const char* tasks_need_work;
+};
+
+const TerminalWords kTerminalEnglish = {
+    "student folder",
+    "renderer",
+    "points",
+    "of",
+    "scenes",
+    "no scene rendered",
+    "ok  ",
+    "FAIL",
+    "not rendered",
+    "Same known mistake as in",
+    "images",
+    "(student | reference | FLIP heat map, black = same, yellow = very different)",
+    "total",
+    "every task passes",
+    "tasks need work"};
+const TerminalWords kTerminalGerman = {
+    "Ordner",
+    "Renderer",
+    "Punkte",
+    "von",
+    "Szenen",
+    "keine Szene gerendert",
+    "ok    ",
+    "FALSCH",
+    "nicht gerendert",
+    "Derselbe bekannte Fehler wie in",
+    "Bilder",
+    "(dein Bild | Referenz | FLIP-Heatmap, schwarz = gleich, gelb = sehr verschieden)",
+    "gesamt",
+    "alle Aufgaben bestanden",
+    "Aufgaben brauchen noch Arbeit"};
+
+// Characters, not bytes, so that "ÜBERSPRUNGEN" lines up with the rest.
+std::size_t display_width(const std::string& text) {
+  std::size_t n = 0;
+  for (char c : text) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
 std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                             const ImageIndex& images, const TerminalOptions& options) {
   const Style style{options.color};
+  const bool german = options.german;
+  const TerminalWords& words = german ? kTerminalGerman : kTerminalEnglish;
   std::ostringstream out;
-  out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id
-      << "), student folder " << result.student_dir << "\n";
+  out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id << "), "
+      << words.student_folder << " " << result.student_dir << "\n";
   if (!result.renderer.empty()) {
-    out << "renderer: " << result.renderer;
+    out << words.renderer << ": " << result.renderer;
     if (!result.backend.name.empty()) out << " (" << backend_label(result.backend) << ")";
     out << "\n";
   }
@@ -328,23 +389,30 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
 
   std::size_t id_width = 4;
   for (const auto& t : result.tasks) id_width = std::max(id_width, t.task_id.size());
+  // The verdict column is as wide as the language's longest verdict.
+  std::size_t verdict_width = 0;
+  for (Verdict v : {Verdict::pass, Verdict::fail, Verdict::error, Verdict::timeout, Verdict::crash,
+                    Verdict::skipped}) {
+    verdict_width = std::max(verdict_width, display_width(verdict_label(v, german, true)) + 1);
+  }
 
   for (const auto& task : result.tasks) {
     const TaskSpec* spec = sheet.find_task(task.task_id);
     const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
     std::string id = task.task_id;
     id.resize(id_width + 2, ' ');
-    std::string verdict = upper(verdict_name(task.verdict));
-    verdict.resize(8, ' ');
+    std::string verdict = verdict_label(task.verdict, german, true);
+    verdict.append(verdict_width - display_width(verdict), ' ');
     out << "  " << style("1", id) << style(verdict_color(task.verdict), verdict)
-        << points(task.points) << " / " << points(task.max_points) << " points";
+        << points(task.points) << " / " << points(task.max_points) << " " << words.points;
     if (!any_rendered(task)) {
-      out << "   " << (options.german ? "keine Szene gerendert" : "no scene rendered");
+      out << "   " << words.no_scene_rendered;
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
-      out << "   " << task.scenes_passed() << " of " << task.scenes.size() << " scenes";
+      out << "   " << task.scenes_passed() << " " << words.of << " " << task.scenes.size() << " "
+          << words.scenes;
     }
     const std::string title =
-        options.german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
+        german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
     out << "   " << title << "\n";
 
     for (const auto& d : task.diagnostics) out << "      " << d.to_string() << "\n";
@@ -354,13 +422,13 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     for (const auto& scene : task.scenes) {
       if (!scene.rendered && !listed_as_not_rendered(task, scene)) continue;
       if (scene.passed && !options.verbose) continue;
-      const char* mark = scene.passed ? "ok  " : "FAIL";
+      const char* mark = scene.passed ? words.pass_mark : words.fail_mark;
       out << "    " << style(scene.passed ? "32" : "31", mark) << " " << scene.scene_id;
       if (!scene.description.empty()) out << style("2", " (" + scene.description + ")");
       out << "\n";
       if (!scene.rendered) {
-        out << "         " << (options.german ? "nicht gerendert: " : "not rendered: ")
-            << not_rendered_reason(scene, options.german) << "\n";
+        out << "         " << words.not_rendered << ": " << not_rendered_reason(scene, german)
+            << "\n";
         continue;
       }
       if (!scene.passed && scene.mistake) {
@@ -369,34 +437,32 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
         const auto shown = std::find_if(hinted.begin(), hinted.end(), [&](const auto& h) {
           return h.first == scene.mistake->id;
         });
-        const std::string& hint = options.german && !scene.mistake->hint_de.empty()
-                                      ? scene.mistake->hint_de
-                                      : scene.mistake->hint;
-        const std::string text =
-            shown == hinted.end()
-                ? hint
-                : (options.german ? "Derselbe bekannte Fehler wie in " + shown->second + ": "
-                                  : "Same known mistake as in " + shown->second + ": ") +
-                      mistake_title(*scene.mistake, options.german) + ".";
+        const std::string& hint = german && !scene.mistake->hint_de.empty() ? scene.mistake->hint_de
+                                                                            : scene.mistake->hint;
+        const std::string text = shown == hinted.end()
+                                     ? hint
+                                     : std::string(words.same_mistake) + " " + shown->second +
+                                           ": " + mistake_title(*scene.mistake, german) + ".";
         out << "         " << style("33", text) << "\n";
         if (shown == hinted.end()) hinted.emplace_back(scene.mistake->id, scene.scene_id);
       }
       if (!scene.passed) out << "         " << describe_difference(scene, tolerance) << "\n";
-      out << "         " << style("2", scene_statistics(scene, tolerance)) << "\n";
+      out << "         " << style("2", scene_statistics(scene, tolerance, german)) << "\n";
       if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
-        out << "         images: " << display_path(it->second.strip) << "  (student | reference | "
-            << "FLIP heat map, black = same, yellow = very different)\n";
+        out << "         " << words.images << ": " << display_path(it->second.strip) << "  "
+            << words.images_legend << "\n";
       }
     }
   }
-  out << "\n  " << style("1", "total") << "  " << points(result.score()) << " / "
-      << points(result.max_score()) << " points";
+  out << "\n  " << style("1", words.total) << "  " << points(result.score()) << " / "
+      << points(result.max_score()) << " " << words.points;
   if (result.all_passed()) {
-    out << "   " << style("32", "every task passes") << "\n";
+    out << "   " << style("32", words.every_task_passes) << "\n";
   } else {
     int failing = 0;
     for (const auto& t : result.tasks) failing += t.verdict != Verdict::pass ? 1 : 0;
-    out << "   " << failing << " of " << result.tasks.size() << " tasks need work\n";
+    out << "   " << failing << " " << words.of << " " << result.tasks.size() << " "
+        << words.tasks_need_work << "\n";
   }
   return out.str();
 }

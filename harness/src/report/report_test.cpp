@@ -837,3 +837,45 @@ TEST(GermanReport, NamesAKnownMistakeByItsGermanTitleWhereItHasOne) {
 
 }  // namespace
 }  // namespace sg
+
+namespace sg {
+namespace {
+
+TEST(GermanReport, HasNoEnglishLabels) {
+  CheckResult r = result_with_a_known_mistake();
+  r.tasks[1].diagnostics.warning("student/sheet1/gamma.frag", 3, "'c' : unused", 5);
+  ScratchDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  ImageIndex images;
+  ASSERT_FALSE(write_scene_images(r, dir.path, ImagePolicy::all, images).has_errors());
+  TerminalOptions terminal;
+  terminal.german = true;
+  terminal.verbose = true;
+  const std::string text = terminal_report(r, SheetSpec{}, images, terminal);
+  EXPECT_NE(text.find("phong  NICHT BESTANDEN 0 / 10 Punkte   1 von 4 Szenen"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("gamma  FEHLER          0 / 10 Punkte"), std::string::npos) << text;
+  EXPECT_NE(text.find("gesamt  0 / 20 Punkte   2 von 2 Aufgaben brauchen noch Arbeit"),
+            std::string::npos)
+      << text;
+  // What differs stays English, as the compiler's messages do: only the labels are checked.
+  for (const char* english : {"student folder", "renderer:", " points", " of 4 scenes", "FAIL",
+                              "mean FLIP", "images:", "student |", "total", "tasks need work"}) {
+    EXPECT_EQ(text.find(english), std::string::npos) << english << "\n" << text;
+  }
+  HtmlOptions html_options;
+  html_options.language = "de";
+  const std::string html = html_report(r, SheetSpec{}, images, html_options);
+  EXPECT_NE(html.find("<span class=\"badge fail\">nicht bestanden</span>"), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"badge error\">Fehler</span>"), std::string::npos);
+  EXPECT_NE(html.find("<span class=severity>Warnung</span>"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"dein Bild von knot\""), std::string::npos);
+  for (const char* english :
+       {">fail<", ">error<", ">warning<", ">FAIL<", "render of", "heat map of", "alt=\"yours\"",
+        "alt=\"reference\"", "mean FLIP", " points"}) {
+    EXPECT_EQ(html.find(english), std::string::npos) << english;
+  }
+}
+
+}  // namespace
+}  // namespace sg

@@ -1,6 +1,7 @@
 #include "report_text.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -53,12 +54,41 @@ const std::string& mistake_title(const MistakeMatch& mistake, bool german) {
   return german && !mistake.title_de.empty() ? mistake.title_de : mistake.title;
 }
 
-std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance) {
+std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance, bool german) {
   const Comparison& c = scene.comparison;
-  return "mean FLIP " + format("%.4f", c.stats.mean) + " (limit " +
-         format("%.3g", tolerance.max_mean_error) + "), differing " + percent(c.differing_share) +
-         " (limit " + percent(tolerance.max_error_share) + "), weighted median " +
-         format("%.4f", c.stats.weighted_median) + ", max " + format("%.3f", c.stats.max);
+  const std::string limit = german ? " (Grenze " : " (limit ";
+  return (german ? "mittlerer FLIP " : "mean FLIP ") + format("%.4f", c.stats.mean) + limit +
+         format("%.3g", tolerance.max_mean_error) + (german ? "), abweichend " : "), differing ") +
+         percent(c.differing_share) + limit + percent(tolerance.max_error_share) +
+         (german ? "), gewichteter Median " : "), weighted median ") +
+         format("%.4f", c.stats.weighted_median) + (german ? ", Maximum " : ", max ") +
+         format("%.3f", c.stats.max);
+}
+
+std::string verdict_label(Verdict verdict, bool german, bool capitals) {
+  if (!german) {
+    std::string name = verdict_name(verdict);
+    if (capitals) {
+      for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    }
+    return name;
+  }
+  // Written out in capitals too: toupper leaves the "ü" of "übersprungen".
+  switch (verdict) {
+    case Verdict::pass:
+      return capitals ? "BESTANDEN" : "bestanden";
+    case Verdict::fail:
+      return capitals ? "NICHT BESTANDEN" : "nicht bestanden";
+    case Verdict::error:
+      return capitals ? "FEHLER" : "Fehler";
+    case Verdict::timeout:
+      return capitals ? "ZEITLIMIT" : "Zeitlimit";
+    case Verdict::crash:
+      return capitals ? "ABSTURZ" : "Absturz";
+    case Verdict::skipped:
+      return capitals ? "ÜBERSPRUNGEN" : "übersprungen";
+  }
+  return verdict_label(Verdict::error, german, capitals);
 }
 
 Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task) {

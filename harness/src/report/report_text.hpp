@@ -46,8 +46,15 @@ bool listed_as_not_rendered(const TaskResult& task, const SceneResult& scene);
 // the catalogue has it, else the English one.
 const std::string& mistake_title(const MistakeMatch& mistake, bool german);
 
-// "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ..."
-std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance);
+// "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ...", in
+// German "mittlerer FLIP 0.0123 (Grenze 0.05), ...".
+std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance,
+                             bool german = false);
+
+// A verdict as the terminal and the page show it: verdict_name, or for a
+// German report a German word ("nicht bestanden"); `capitals` as the
+// terminal writes it ("NICHT BESTANDEN", "ÜBERSPRUNGEN").
+std::string verdict_label(Verdict verdict, bool german, bool capitals = false);
 
 // The task's tolerance in the sheet (the default one for a task it lacks).
 Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task);
