@@ -337,7 +337,7 @@ TEST(TerminalOptions, GermanGivesTaskTitlesAndHintsInGerman) {
   CommandResult r = run_shadergrade("check --lang de --task phong --student '" + student.string() +
                                     "' --out '" + (root.path() / "out").string() + "'");
   EXPECT_NE(r.output.find("Phong-Shading (Beleuchtung pro Pixel)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("Normieren Sie N im Fragment-Shader"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Normiere N im Fragment-Shader"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ Diagnostics write_scene_images(const CheckResult& result, const std::filesystem:
                                ImagePolicy policy, ImageIndex& index);
 
 // One or two sentences on how a failing render differs: how much of the
-// image, where, brighter or darker, which channel.
-std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance);
+// image, where, brighter or darker, which channel; in German with `german`.
+std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,
+                                bool german = false);
 
 struct TerminalOptions {
   bool color = false;

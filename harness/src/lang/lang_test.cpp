@@ -45,12 +45,11 @@ TEST(Catalogues, GermanSaysDuThroughout) {
 
 TEST(Catalogues, SlotsAreFilledAndWhatIsMissingShows) {
   const Catalogue& english = catalogue("en");
-  const std::string total = english("check.total_points", {{"points", "7.5"}, {"max", "10"}});
-  EXPECT_NE(total.find("7.5"), std::string::npos) << total;
-  EXPECT_NE(total.find("10"), std::string::npos) << total;
+  const std::string over = english("difference.mean_over", {{"mean", "0.061"}, {"limit", "0.05"}});
+  EXPECT_EQ(over, " The mean error 0.061 is over the limit 0.05.");
   EXPECT_EQ(english("no.such.key"), "[no.such.key]");
   // An unfilled slot stays in view.
-  EXPECT_NE(english("check.total_points", {{"points", "1"}}).find("{max}"), std::string::npos);
+  EXPECT_NE(english("difference.mean_over", {{"mean", "1"}}).find("{limit}"), std::string::npos);
   // Any other code is English.
   EXPECT_EQ(&catalogue("xx"), &english);
 }

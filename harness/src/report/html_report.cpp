@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "report_text.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/report.hpp"
@@ -21,107 +22,16 @@ namespace {
 
 std::string esc(std::string_view text) { return markup_escape(text); }
 
-// Labels in the page's language; messages stay English (see the README).
-struct Words {
-  const char* student;
-  const char* reference;
-  const char* heatmap;
-  const char* legend_same;
-  const char* legend_different;
-  const char* wipe;
-  const char* show_student;
-  const char* show_reference;
-  const char* points;
-  const char* scenes_pass;
-  const char* no_scene_rendered;
-  const char* not_rendered;
-  const char* total;
-  const char* every_task_passes;
-  const char* known_mistake;
-  const char* same_mistake;
-  const char* passing_scenes;
-  const char* hidden_note;
-  const char* pass_mark;
-  const char* fail_mark;
-  const char* alt_student;    // "... of <scene>"
-  const char* alt_reference;  // "... of <scene>"
-  const char* alt_heatmap;    // "... of <scene>"
-  const char* alt_wipe_student;
-  const char* alt_wipe_reference;
-  const char* error;  // a message's severity
-  const char* warning;
-  const char* note;
-};
-
-const Words kEnglish = {"Your render",
-                        "Reference",
-                        "Difference (FLIP heat map)",
-                        "0: the same",
-                        "1: very different",
-                        "Drag to wipe between your render (left) and the reference (right)",
-                        "yours",
-                        "reference",
-                        "points",
-                        "scenes pass",
-                        "no scene rendered",
-                        "Not rendered",
-                        "Total",
-                        "Every task passes.",
-                        "Known mistake",
-                        "Same known mistake as in",
-                        "Passing scenes",
-                        "Hidden scenes are graded with the others and listed here without their "
-                        "images.",
-                        "ok",
-                        "FAIL",
-                        "student render of",
-                        "reference render of",
-                        "FLIP heat map of",
-                        "yours",
-                        "reference",
-                        "error",
-                        "warning",
-                        "note"};
-const Words kGerman = {
-    "Dein Bild",
-    "Referenz",
-    "Unterschied (FLIP-Heatmap)",
-    "0: gleich",
-    "1: sehr verschieden",
-    "Zieh den Regler, um zwischen deinem Bild (links) und der Referenz (rechts) zu wechseln",
-    "deins",
-    "Referenz",
-    "Punkte",
-    "Szenen bestanden",
-    "keine Szene gerendert",
-    "Nicht gerendert",
-    "Gesamt",
-    "Alle Aufgaben bestanden.",
-    "Bekannter Fehler",
-    "Derselbe bekannte Fehler wie in",
-    "Bestandene Szenen",
-    "Versteckte Szenen werden wie die anderen bewertet und hier ohne ihre Bilder aufgeführt.",
-    "ok",
-    "FALSCH",
-    "dein Bild von",
-    "Referenzbild von",
-    "FLIP-Heatmap von",
-    "dein Bild",
-    "Referenz",
-    "Fehler",
-    "Warnung",
-    "Hinweis"};
-
-const char* severity_label(Severity severity, const Words& words) {
+std::string severity_label(Severity severity, const lang::Catalogue& w) {
   switch (severity) {
     case Severity::note:
-      return words.note;
+      return w("html.note");
     case Severity::warning:
-      return words.warning;
+      return w("html.warning");
     case Severity::error:
-      return words.error;
+      return w("html.error");
   }
-  return words.error;
+  return w("html.error");
 }
 
 const char* verdict_class(Verdict v) {
@@ -190,7 +100,7 @@ class SourceLines {
 // `with_source`: show the lines it points at (once for several messages
 // about the same line).
 std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source,
-                            const Words& words) {
+                            const lang::Catalogue& w) {
   // file:line:column as the terminal writes it (Diagnostic::to_string).
   std::string where = d.file.empty() ? "" : d.file;
   if (!where.empty() && d.line > 0) {
@@ -199,20 +109,20 @@ std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with
   }
   std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
   if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
-  out += "<span class=severity>" + std::string(severity_label(d.severity, words)) + "</span> ";
+  out += "<span class=severity>" + std::string(severity_label(d.severity, w)) + "</span> ";
   out += "<span class=message>" + esc(d.message) + "</span>";
   if (with_source) out += sources.excerpt(d.file, d.line);
   return out + "</div>\n";
 }
 
 std::string diagnostics_html(const Diagnostics& diagnostics, SourceLines& sources,
-                             const Words& words) {
+                             const lang::Catalogue& w) {
   std::string out;
   const std::vector<Diagnostic> all(diagnostics.begin(), diagnostics.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const bool last_about_line =
         i + 1 == all.size() || all[i + 1].file != all[i].file || all[i + 1].line != all[i].line;
-    out += diagnostic_html(all[i], sources, last_about_line, words);
+    out += diagnostic_html(all[i], sources, last_about_line, w);
   }
   return out;
 }
@@ -224,16 +134,16 @@ std::string figure(const std::string& url, const std::string& caption, const std
 }
 
 std::string scene_card(const TaskResult& task, const SceneResult& scene, const Tolerance& tolerance,
-                       const SceneImages* images, const Words& words, bool german,
+                       const SceneImages* images, const lang::Catalogue& w, bool german,
                        std::vector<std::pair<std::string, std::string>>& hinted) {
   std::string out = std::string("<article class=\"scene ") + (scene.passed ? "pass" : "fail") +
                     "\" id=\"" + esc(task.task_id + "-" + scene.scene_id) + "\">";
-  out += std::string("<h3><span class=mark>") + (scene.passed ? words.pass_mark : words.fail_mark) +
+  out += std::string("<h3><span class=mark>") + (scene.passed ? w("html.pass_mark") : w("html.fail_mark")) +
          "</span> " + esc(scene.scene_id);
   if (!scene.description.empty()) out += " <small>" + esc(scene.description) + "</small>";
   out += "</h3>\n";
   if (!scene.rendered) {
-    return out + "<p class=difference>" + esc(words.not_rendered) + ": " +
+    return out + "<p class=difference>" + esc(w("html.not_rendered")) + ": " +
            esc(not_rendered_reason(scene, german)) + "</p>\n</article>\n";
   }
   if (!scene.passed && scene.mistake) {
@@ -244,37 +154,37 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
         german && !scene.mistake->hint_de.empty() ? scene.mistake->hint_de : scene.mistake->hint;
     if (shown == hinted.end()) {
       hinted.emplace_back(scene.mistake->id, scene.scene_id);
-      out += "<p class=hint><b>" + esc(words.known_mistake) + ":</b> " + esc(hint) + "</p>\n";
+      out += "<p class=hint><b>" + esc(w("html.known_mistake")) + ":</b> " + esc(hint) + "</p>\n";
     } else {
-      out += "<p class=hint><b>" + esc(std::string(words.same_mistake) + " ") + "<a href=\"#" +
+      out += "<p class=hint><b>" + esc(std::string(w("html.same_mistake")) + " ") + "<a href=\"#" +
              esc(task.task_id + "-" + shown->second) + "\">" + esc(shown->second) + "</a>:</b> " +
              esc(mistake_title(*scene.mistake, german)) + "</p>\n";
     }
   }
   if (!scene.passed)
-    out += "<p class=difference>" + esc(describe_difference(scene, tolerance)) + "</p>\n";
+    out += "<p class=difference>" + esc(describe_difference(scene, tolerance, german)) + "</p>\n";
   if (images) {
     const std::string student = png_data_url(images->student);
     const std::string reference = png_data_url(images->reference);
     const std::string heat = png_data_url(images->heatmap);
     out += "<div class=figures>" +
-           figure(student, words.student, std::string(words.alt_student) + " " + scene.scene_id) +
-           figure(reference, words.reference,
-                  std::string(words.alt_reference) + " " + scene.scene_id) +
-           figure(heat, words.heatmap, std::string(words.alt_heatmap) + " " + scene.scene_id);
+           figure(student, w("html.student"), std::string(w("html.alt_student")) + " " + scene.scene_id) +
+           figure(reference, w("html.reference"),
+                  std::string(w("html.alt_reference")) + " " + scene.scene_id) +
+           figure(heat, w("html.heatmap"), std::string(w("html.alt_heatmap")) + " " + scene.scene_id);
     if (!heat.empty()) {
-      out += "<div class=legend><div class=bar></div><span>" + esc(words.legend_same) +
-             "</span><span>" + esc(words.legend_different) + "</span></div>";
+      out += "<div class=legend><div class=bar></div><span>" + esc(w("html.legend_same")) +
+             "</span><span>" + esc(w("html.legend_different")) + "</span></div>";
     }
     out += "</div>\n";
     if (!student.empty() && !reference.empty()) {
       out += "<div class=wipe><div class=stack><img class=under src=\"" + reference + "\" alt=\"" +
-             esc(words.alt_wipe_reference) + "\"><img class=over src=\"" + student + "\" alt=\"" +
-             esc(words.alt_wipe_student) + "\"></div><label>" + esc(words.wipe) +
+             esc(w("html.alt_wipe_reference")) + "\"><img class=over src=\"" + student + "\" alt=\"" +
+             esc(w("html.alt_wipe_student")) + "\"></div><label>" + esc(w("html.wipe")) +
              " <input type=range min=0 max=100 value=50></label> <button type=button "
              "data-show=100>" +
-             esc(words.show_student) + "</button> <button type=button data-show=0>" +
-             esc(words.show_reference) + "</button></div>\n";
+             esc(w("html.show_student")) + "</button> <button type=button data-show=0>" +
+             esc(w("html.show_reference")) + "</button></div>\n";
     }
   }
   out += "<p class=stats>" + esc(scene_statistics(scene, tolerance, german)) + "</p>\n";
@@ -352,13 +262,13 @@ window.addEventListener('load', () => {
 std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
                         const HtmlOptions& options) {
   const bool german = options.language == "de";
-  const Words& words = german ? kGerman : kEnglish;
+  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
   SourceLines sources;
   std::ostringstream out;
   const std::string score = points(result.score()) + " / " + points(result.max_score());
   out << "<!doctype html>\n<html lang=" << (german ? "de" : "en")
       << "><head><meta charset=utf-8><meta name=viewport content=\"width=device-width\">"
-      << "<title>" << esc(sheet.title) << ": " << score << " " << words.points
+      << "<title>" << esc(sheet.title) << ": " << score << " " << w("html.points")
       << "</title>\n<style>";
   std::string style = kStyle;
   style.replace(style.find("LEGEND"), 6, legend_gradient());
@@ -374,10 +284,10 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     if (!result.backend.name.empty()) out << " (" << esc(backend_label(result.backend)) << ")";
     out << "</span>";
   }
-  out << "</p>\n<p class=total>" << words.total << ": " << score << " " << words.points;
-  if (result.all_passed()) out << " &middot; " << words.every_task_passes;
+  out << "</p>\n<p class=total>" << w("html.total") << ": " << score << " " << w("html.points");
+  if (result.all_passed()) out << " &middot; " << w("html.every_task_passes");
   out << "</p>\n";
-  out << diagnostics_html(result.diagnostics, sources, words);
+  out << diagnostics_html(result.diagnostics, sources, w);
 
   out << "<nav><ul>";
   for (const auto& task : result.tasks) {
@@ -397,15 +307,15 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     out << "<section class=task id=\"task-" << esc(task.task_id) << "\"><h2>" << esc(task.task_id)
         << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
         << esc(verdict_label(task.verdict, german)) << "</span> <span>" << points(task.points)
-        << " / " << points(task.max_points) << " " << words.points << "</span>";
+        << " / " << points(task.max_points) << " " << w("html.points") << "</span>";
     if (!any_rendered(task)) {
-      out << " <span class=task-title>" << words.no_scene_rendered << "</span>";
+      out << " <span class=task-title>" << w("html.no_scene_rendered") << "</span>";
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << " <span class=task-title>" << task.scenes_passed() << " / " << task.scenes.size()
-          << " " << words.scenes_pass << "</span>";
+          << " " << w("html.scenes_pass") << "</span>";
     }
     out << "</h2>\n<p class=task-title>" << esc(title) << "</p>\n";
-    out << diagnostics_html(task.diagnostics, sources, words);
+    out << diagnostics_html(task.diagnostics, sources, w);
 
     std::vector<std::pair<std::string, std::string>> hinted;
     std::vector<const SceneResult*> passing_without_images;
@@ -413,7 +323,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
       any_hidden = any_hidden || scene.hidden;
       if (!scene.rendered) {
         if (listed_as_not_rendered(task, scene)) {
-          out << scene_card(task, scene, tolerance, nullptr, words, german, hinted);
+          out << scene_card(task, scene, tolerance, nullptr, w, german, hinted);
         }
         continue;
       }
@@ -425,10 +335,10 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
         passing_without_images.push_back(&scene);
         continue;
       }
-      out << scene_card(task, scene, tolerance, scene_images, words, german, hinted);
+      out << scene_card(task, scene, tolerance, scene_images, w, german, hinted);
     }
     if (!passing_without_images.empty()) {
-      out << "<p>" << words.passing_scenes << ":</p><ul class=passing>";
+      out << "<p>" << w("html.passing_scenes") << ":</p><ul class=passing>";
       for (const SceneResult* scene : passing_without_images) {
         out << "<li>" << esc(scene->scene_id);
         if (!scene->description.empty()) out << " (" << esc(scene->description) << ")";
@@ -438,7 +348,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     }
     out << "</section>\n";
   }
-  if (any_hidden) out << "<p class=meta>" << words.hidden_note << "</p>\n";
+  if (any_hidden) out << "<p class=meta>" << w("html.hidden_note") << "</p>\n";
   out << "<script>" << kScript << "</script>\n</body></html>\n";
   return out.str();
 }

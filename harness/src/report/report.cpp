@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "report_text.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
 
@@ -19,11 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// "the upper left", "the centre", ... of an image of the given size.
-std::string where_in_image(const PixelRegion& r, int width, int height) {
+// "in the upper left (x 3-40, y 5-20)", ... of an image of the given size.
+std::string where_in_image(const PixelRegion& r, int width, int height, const lang::Catalogue& w) {
   const bool wide = (r.x1 - r.x0 + 1) > width * 2 / 3;
   const bool tall = (r.y1 - r.y0 + 1) > height * 2 / 3;
-  if (wide && tall) return "across most of the image";
+  if (wide && tall) return w("where.most");
   const double cx = (r.x0 + r.x1) / 2.0 / width;
   const double cy = (r.y0 + r.y1) / 2.0 / height;
   const char* vertical = cy < 0.36 ? "upper" : (cy > 0.64 ? "lower" : "middle");
@@ -32,26 +33,16 @@ std::string where_in_image(const PixelRegion& r, int width, int height) {
                           std::to_string(r.y0) + "-" + std::to_string(r.y1) + ")";
   if (wide) {
     const char* band = cy < 0.36 ? "top" : (cy > 0.64 ? "bottom" : "middle");
-    return std::string("in a band across the ") + band + " of the image" + box;
+    return w(std::string("where.band_across_") + band, {{"box", box}});
   }
   if (tall) {
-    const char* band = cx < 0.36 ? "left side" : (cx > 0.64 ? "right side" : "middle");
-    return std::string("in a band down the ") + band + " of the image" + box;
+    const char* band = cx < 0.36 ? "left" : (cx > 0.64 ? "right" : "middle");
+    return w(std::string("where.band_down_") + band, {{"box", box}});
   }
-  std::string place;
-  if (std::string(vertical) == "middle" && std::string(horizontal) == "middle") {
-    place = "centre";
-  } else if (std::string(vertical) == "middle") {
-    place = std::string("middle ") + horizontal;
-  } else if (std::string(horizontal) == "middle") {
-    place = std::string(vertical) + " middle";
-  } else {
-    place = std::string(vertical) + " " + horizontal;
-  }
-  return "in the " + place + box;
+  return w(std::string("where.") + vertical + "_" + horizontal, {{"box", box}});
 }
 
-const char* kChannelNames[3] = {"red", "green", "blue"};
+const char* kChannelKeys[3] = {"channel.red", "channel.green", "channel.blue"};
 
 struct Style {
   bool color;
@@ -150,7 +141,7 @@ namespace {
 // its own: a dimmer highlight of the right shape is "dimmer", not
 // "narrower" (its shape is taken at its own brightness), and it has moved
 // only when its centre has.
-std::string describe_highlight(const SceneResult& scene) {
+std::string describe_highlight(const SceneResult& scene, const lang::Catalogue& w) {
   if (!scene.reference) return "";
   const HighlightChange h = compare_highlights(*scene.reference, scene.student);
   if (!h.has_highlight) return "";
@@ -161,12 +152,10 @@ std::string describe_highlight(const SceneResult& scene) {
     return std::hypot(r.x - h.reference.x, r.y - h.reference.y);
   };
   auto position = [&](const BrightRegion& r, const BrightRegion& in_reference) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  " The highlight sits at about (%.0f, %.0f); in the reference it is at "
-                  "(%.0f, %.0f).",
-                  r.x, r.y, in_reference.x, in_reference.y);
-    return std::string(buf);
+    return w("highlight.at", {{"x", format("%.0f", r.x)},
+                              {"y", format("%.0f", r.y)},
+                              {"reference_x", format("%.0f", in_reference.x)},
+                              {"reference_y", format("%.0f", in_reference.y)}});
   };
   const HighlightChange::Local& mine = h.local;
   const HighlightChange::Local& theirs = h.reference_local;
@@ -178,26 +167,25 @@ std::string describe_highlight(const SceneResult& scene) {
   const bool none_here = mine.peak < 1.15 * mine.rim || mine.peak < 0.05;
   if (none_here || elsewhere) {
     if (elsewhere) return position(h.brightest, h.reference);
-    return " The highlight is missing or much dimmer than in the reference.";
+    return w("highlight.missing");
   }
 
   std::vector<std::string> clauses;
+  const std::string percent_of = format("%.0f", 100 * h.brightness_ratio);
   if (h.brightness_ratio < 0.8 && mine.peak < 0.85 * h.reference_peak) {
-    clauses.push_back("dimmer (about " + format("%.0f", 100 * h.brightness_ratio) +
-                      "% of the reference's brightness there)");
+    clauses.push_back(w("highlight.dimmer", {{"percent", percent_of}}));
   } else if (h.brightness_ratio > 1.25) {
-    clauses.push_back("brighter (about " + format("%.0f", 100 * h.brightness_ratio) +
-                      "% of the reference's brightness there)");
+    clauses.push_back(w("highlight.brighter", {{"percent", percent_of}}));
   }
   // The shapes compared at half their height above the light around them.
   const double size = static_cast<double>(mine.half_maximum.pixels);
   const double reference_size = static_cast<double>(theirs.half_maximum.pixels);
+  const lang::Args sizes = {{"pixels", with_thousands(mine.half_maximum.pixels)},
+                            {"reference", with_thousands(theirs.half_maximum.pixels)}};
   if (size > 1.6 * reference_size) {
-    clauses.push_back("wider (" + with_thousands(mine.half_maximum.pixels) + " px, the reference " +
-                      with_thousands(theirs.half_maximum.pixels) + " px)");
+    clauses.push_back(w("highlight.wider", sizes));
   } else if (size < 0.6 * reference_size) {
-    clauses.push_back("narrower (" + with_thousands(mine.half_maximum.pixels) +
-                      " px, the reference " + with_thousands(theirs.half_maximum.pixels) + " px)");
+    clauses.push_back(w("highlight.narrower", sizes));
   }
   int tinted = -1;
   double most = 0.04;
@@ -205,16 +193,16 @@ std::string describe_highlight(const SceneResult& scene) {
     const double more = h.test_chroma[c] - h.reference_chroma[c];
     if (more > most) most = more, tinted = c;
   }
-  if (tinted >= 0) clauses.push_back(std::string("tinted (more ") + kChannelNames[tinted] + ")");
+  if (tinted >= 0) clauses.push_back(w("highlight.tinted", {{"channel", w(kChannelKeys[tinted])}}));
 
   std::string out;
   if (!clauses.empty()) {
-    out = " The highlight is ";
+    std::string listed;
     for (std::size_t i = 0; i < clauses.size(); ++i) {
-      if (i > 0) out += i + 1 == clauses.size() ? " and " : ", ";
-      out += clauses[i];
+      if (i > 0) listed += i + 1 == clauses.size() ? w("list.and") : w("list.comma");
+      listed += clauses[i];
     }
-    out += ".";
+    out = w("highlight.is", {{"clauses", listed}});
   }
   const double moved = std::hypot(mine.half_maximum.x - theirs.half_maximum.x,
                                   mine.half_maximum.y - theirs.half_maximum.y);
@@ -224,33 +212,24 @@ std::string describe_highlight(const SceneResult& scene) {
 
 // The image's relation to the reference as a whole, when one model
 // explains it, as a sentence; "" otherwise.
-std::string describe_global_change(const ImageRelation& rel, GlobalChange change) {
+std::string describe_global_change(const ImageRelation& rel, GlobalChange change,
+                                   const lang::Catalogue& w) {
   switch (change) {
     case GlobalChange::none:
       return "";
-    case GlobalChange::intensity: {
-      const double off = std::abs(rel.gain - 1) * 100;
-      return " Everywhere it is lit, your image is about " + format("%.0f", off) + "% " +
-             (rel.gain < 1 ? "darker" : "brighter") + " than the reference (" +
-             format("%.2f", rel.gain) + " times its colours): a uniform change of intensity.";
-    }
+    case GlobalChange::intensity:
+      return w(rel.gain < 1 ? "global.darker" : "global.brighter",
+               {{"percent", format("%.0f", std::abs(rel.gain - 1) * 100)},
+                {"gain", format("%.2f", rel.gain)}});
     case GlobalChange::tint:
-      return " Everywhere it is lit, your image has another hue: its red, green and blue are " +
-             format("%.2f", rel.channel_gain[0]) + ", " + format("%.2f", rel.channel_gain[1]) +
-             " and " + format("%.2f", rel.channel_gain[2]) + " times the reference's.";
+      return w("global.tint", {{"red", format("%.2f", rel.channel_gain[0])},
+                               {"green", format("%.2f", rel.channel_gain[1])},
+                               {"blue", format("%.2f", rel.channel_gain[2])}});
     case GlobalChange::power: {
       const double p = rel.exponent;
-      if (std::abs(p - 1 / 2.2) < 0.08) {
-        return " Your image is about pow(reference, 1/2.2) everywhere it is lit: it is "
-               "gamma-encoded once more than the reference.";
-      }
-      if (std::abs(p - 2.2) < 0.35) {
-        return " Your image is about pow(reference, 2.2) everywhere it is lit: it is "
-               "gamma-decoded once more than the reference, or not encoded where the reference "
-               "is.";
-      }
-      return " Your image is about pow(reference, " + format("%.2f", p) +
-             ") everywhere it is lit: a power curve, like a gamma, applied to the whole image.";
+      if (std::abs(p - 1 / 2.2) < 0.08) return w("global.encoded_once_more");
+      if (std::abs(p - 2.2) < 0.35) return w("global.decoded_once_more");
+      return w("global.power", {{"exponent", format("%.2f", p)}});
     }
   }
   return "";
@@ -258,20 +237,23 @@ std::string describe_global_change(const ImageRelation& rel, GlobalChange change
 
 }  // namespace
 
-std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance) {
+std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,
+                                bool german) {
+  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
   const Comparison& c = scene.comparison;
   const int width = scene.student.width, height = scene.student.height;
   std::string out;
   if (c.differing_pixels > 0) {
-    out += percent(c.differing_share) + " of the pixels differ (" +
-           with_thousands(c.differing_pixels) + " px) " +
-           where_in_image(c.differing_region, width, height) + "; ";
+    out += w("difference.pixels",
+             {{"share", percent(c.differing_share)},
+              {"pixels", with_thousands(c.differing_pixels)},
+              {"where", where_in_image(c.differing_region, width, height, w)}});
     const double delta = c.mean_luminance_delta;
     if (std::abs(delta) < 0.02) {
-      out += "the brightness there is about right, but the colour or shape differs";
+      out += w("difference.same_brightness");
     } else {
-      out += std::string("your image is ") + (delta > 0 ? "brighter" : "darker") + " there by " +
-             format("%.2f", std::abs(delta)) + " on average";
+      out += w(delta > 0 ? "difference.brighter" : "difference.darker",
+               {{"amount", format("%.2f", std::abs(delta))}});
       int strongest = 0;
       for (int ch = 1; ch < 3; ++ch)
         if (std::abs(c.mean_channel_delta[ch]) > std::abs(c.mean_channel_delta[strongest]))
@@ -280,12 +262,12 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
                              std::abs(c.mean_channel_delta[(strongest + 2) % 3])) /
                             2;
       if (std::abs(c.mean_channel_delta[strongest]) > 2 * others + 0.01) {
-        out += std::string(", mostly in ") + kChannelNames[strongest];
+        out += w("difference.mostly_in", {{"channel", w(kChannelKeys[strongest])}});
       }
     }
     out += ".";
   } else {
-    out += "No region stands out, but the image as a whole is off.";
+    out += w("difference.nothing_stands_out");
   }
   // A change of the whole image explains its highlight too, so the
   // highlight is described only when no such change is found.
@@ -296,71 +278,18 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
     change = global_change(relation);
   }
   if (change != GlobalChange::none) {
-    out += describe_global_change(relation, change);
+    out += describe_global_change(relation, change, w);
   } else {
-    out += describe_highlight(scene);
+    out += describe_highlight(scene, w);
   }
   if (!c.mean_ok) {
-    out += " The mean error " + format("%.3f", c.stats.mean) + " is over the limit " +
-           format("%.3g", tolerance.max_mean_error) + ".";
+    out += w("difference.mean_over", {{"mean", format("%.3f", c.stats.mean)},
+                                      {"limit", format("%.3g", tolerance.max_mean_error)}});
   }
   return out;
 }
 
 namespace {
-
-// The terminal report's own words; the messages (the compiler's, and what
-// differs in an image) stay English in both, as the README says.
-struct TerminalWords {
-  const char* student_folder;
-  const char* renderer;
-  const char* points;
-  const char* of;
-  const char* scenes;
-  const char* no_scene_rendered;
-  const char* pass_mark;  // as wide as fail_mark
-  const char* fail_mark;
-  const char* not_rendered;
-  const char* same_mistake;
-  const char* images;
-  const char* images_legend;
-  const char* total;
-  const char* every_task_passes;
-  const char* tasks_need_work;
-};
-
-const TerminalWords kTerminalEnglish = {
-    "student folder",
-    "renderer",
-    "points",
-    "of",
-    "scenes",
-    "no scene rendered",
-    "ok  ",
-    "FAIL",
-    "not rendered",
-    "Same known mistake as in",
-    "images",
-    "(student | reference | FLIP heat map, black = same, yellow = very different)",
-    "total",
-    "every task passes",
-    "tasks need work"};
-const TerminalWords kTerminalGerman = {
-    "Ordner",
-    "Renderer",
-    "Punkte",
-    "von",
-    "Szenen",
-    "keine Szene gerendert",
-    "ok    ",
-    "FALSCH",
-    "nicht gerendert",
-    "Derselbe bekannte Fehler wie in",
-    "Bilder",
-    "(dein Bild | Referenz | FLIP-Heatmap, schwarz = gleich, gelb = sehr verschieden)",
-    "gesamt",
-    "alle Aufgaben bestanden",
-    "Aufgaben brauchen noch Arbeit"};
 
 // Characters, not bytes, so that "ÜBERSPRUNGEN" lines up with the rest.
 std::size_t display_width(const std::string& text) {
@@ -375,12 +304,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                             const ImageIndex& images, const TerminalOptions& options) {
   const Style style{options.color};
   const bool german = options.german;
-  const TerminalWords& words = german ? kTerminalGerman : kTerminalEnglish;
+  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
   std::ostringstream out;
   out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id << "), "
-      << words.student_folder << " " << result.student_dir << "\n";
+      << w("terminal.student_folder") << " " << result.student_dir << "\n";
   if (!result.renderer.empty()) {
-    out << words.renderer << ": " << result.renderer;
+    out << w("terminal.renderer") << ": " << result.renderer;
     if (!result.backend.name.empty()) out << " (" << backend_label(result.backend) << ")";
     out << "\n";
   }
@@ -404,12 +333,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     std::string verdict = verdict_label(task.verdict, german, true);
     verdict.append(verdict_width - display_width(verdict), ' ');
     out << "  " << style("1", id) << style(verdict_color(task.verdict), verdict)
-        << points(task.points) << " / " << points(task.max_points) << " " << words.points;
+        << points(task.points) << " / " << points(task.max_points) << " " << w("terminal.points");
     if (!any_rendered(task)) {
-      out << "   " << words.no_scene_rendered;
+      out << "   " << w("terminal.no_scene_rendered");
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
-      out << "   " << task.scenes_passed() << " " << words.of << " " << task.scenes.size() << " "
-          << words.scenes;
+      out << "   " << task.scenes_passed() << " " << w("terminal.of") << " " << task.scenes.size() << " "
+          << w("terminal.scenes");
     }
     const std::string title =
         german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
@@ -422,12 +351,12 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     for (const auto& scene : task.scenes) {
       if (!scene.rendered && !listed_as_not_rendered(task, scene)) continue;
       if (scene.passed && !options.verbose) continue;
-      const char* mark = scene.passed ? words.pass_mark : words.fail_mark;
+      const std::string mark = scene.passed ? w("terminal.pass_mark") : w("terminal.fail_mark");
       out << "    " << style(scene.passed ? "32" : "31", mark) << " " << scene.scene_id;
       if (!scene.description.empty()) out << style("2", " (" + scene.description + ")");
       out << "\n";
       if (!scene.rendered) {
-        out << "         " << words.not_rendered << ": " << not_rendered_reason(scene, german)
+        out << "         " << w("terminal.not_rendered") << ": " << not_rendered_reason(scene, german)
             << "\n";
         continue;
       }
@@ -441,28 +370,28 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                                                                             : scene.mistake->hint;
         const std::string text = shown == hinted.end()
                                      ? hint
-                                     : std::string(words.same_mistake) + " " + shown->second +
+                                     : std::string(w("terminal.same_mistake")) + " " + shown->second +
                                            ": " + mistake_title(*scene.mistake, german) + ".";
         out << "         " << style("33", text) << "\n";
         if (shown == hinted.end()) hinted.emplace_back(scene.mistake->id, scene.scene_id);
       }
-      if (!scene.passed) out << "         " << describe_difference(scene, tolerance) << "\n";
+      if (!scene.passed) out << "         " << describe_difference(scene, tolerance, german) << "\n";
       out << "         " << style("2", scene_statistics(scene, tolerance, german)) << "\n";
       if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
-        out << "         " << words.images << ": " << display_path(it->second.strip) << "  "
-            << words.images_legend << "\n";
+        out << "         " << w("terminal.images") << ": " << display_path(it->second.strip) << "  "
+            << w("terminal.images_legend") << "\n";
       }
     }
   }
-  out << "\n  " << style("1", words.total) << "  " << points(result.score()) << " / "
-      << points(result.max_score()) << " " << words.points;
+  out << "\n  " << style("1", w("terminal.total")) << "  " << points(result.score()) << " / "
+      << points(result.max_score()) << " " << w("terminal.points");
   if (result.all_passed()) {
-    out << "   " << style("32", words.every_task_passes) << "\n";
+    out << "   " << style("32", w("terminal.every_task_passes")) << "\n";
   } else {
     int failing = 0;
     for (const auto& t : result.tasks) failing += t.verdict != Verdict::pass ? 1 : 0;
-    out << "   " << failing << " " << words.of << " " << result.tasks.size() << " "
-        << words.tasks_need_work << "\n";
+    out << "   " << failing << " " << w("terminal.of") << " " << result.tasks.size() << " "
+        << w("terminal.tasks_need_work") << "\n";
   }
   return out.str();
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "shadergrade/files.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg::report_text {
@@ -42,9 +43,7 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
 }
 
 std::string not_rendered_reason(const SceneResult& scene, bool german) {
-  if (scene.diagnostics.empty()) {
-    return german ? "siehe die Meldungen der Aufgabe" : "see the task's messages";
-  }
+  if (scene.diagnostics.empty()) return lang::catalogue(german ? "de" : "en")("scene.see_messages");
   std::string out;
   for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
   return out;
@@ -56,39 +55,19 @@ const std::string& mistake_title(const MistakeMatch& mistake, bool german) {
 
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance, bool german) {
   const Comparison& c = scene.comparison;
-  const std::string limit = german ? " (Grenze " : " (limit ";
-  return (german ? "mittlerer FLIP " : "mean FLIP ") + format("%.4f", c.stats.mean) + limit +
-         format("%.3g", tolerance.max_mean_error) + (german ? "), abweichend " : "), differing ") +
-         percent(c.differing_share) + limit + percent(tolerance.max_error_share) +
-         (german ? "), gewichteter Median " : "), weighted median ") +
-         format("%.4f", c.stats.weighted_median) + (german ? ", Maximum " : ", max ") +
-         format("%.3f", c.stats.max);
+  return lang::catalogue(german ? "de" : "en")(
+      "scene.statistics", {{"mean", format("%.4f", c.stats.mean)},
+                           {"mean_limit", format("%.3g", tolerance.max_mean_error)},
+                           {"share", percent(c.differing_share)},
+                           {"share_limit", percent(tolerance.max_error_share)},
+                           {"median", format("%.4f", c.stats.weighted_median)},
+                           {"max", format("%.3f", c.stats.max)}});
 }
 
 std::string verdict_label(Verdict verdict, bool german, bool capitals) {
-  if (!german) {
-    std::string name = verdict_name(verdict);
-    if (capitals) {
-      for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    }
-    return name;
-  }
-  // Written out in capitals too: toupper leaves the "ü" of "übersprungen".
-  switch (verdict) {
-    case Verdict::pass:
-      return capitals ? "BESTANDEN" : "bestanden";
-    case Verdict::fail:
-      return capitals ? "NICHT BESTANDEN" : "nicht bestanden";
-    case Verdict::error:
-      return capitals ? "FEHLER" : "Fehler";
-    case Verdict::timeout:
-      return capitals ? "ZEITLIMIT" : "Zeitlimit";
-    case Verdict::crash:
-      return capitals ? "ABSTURZ" : "Absturz";
-    case Verdict::skipped:
-      return capitals ? "ÜBERSPRUNGEN" : "übersprungen";
-  }
-  return verdict_label(Verdict::error, german, capitals);
+  // Each language writes its capitals itself: toupper leaves an "ü".
+  return lang::catalogue(german ? "de" : "en")(std::string(capitals ? "verdict_caps." : "verdict.") +
+                                               verdict_name(verdict));
 }
 
 Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task) {
