@@ -340,6 +340,7 @@ TEST_P(ConformanceSheet, ItsGermanTextsSayDu) {
   ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
   for (const auto& m : *mistakes) {
     EXPECT_FALSE(std::regex_search(m.hint_de, formal)) << m.task << "/" << m.id << ": " << m.hint_de;
+    EXPECT_FALSE(std::regex_search(m.title_de, formal)) << m.task << "/" << m.id << ": " << m.title_de;
   }
 }
 

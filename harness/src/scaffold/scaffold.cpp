@@ -241,6 +241,7 @@ const char* kMistakesToml = R"(# Known mistakes of @TITLE@. Each entry names a s
 task = "diffuse"
 id = "model-matrix-normals"
 title = "normals transformed with mat3(uModel) instead of uNormalMatrix"
+title_de = "Normalen mit mat3(uModel) statt mit uNormalMatrix transformiert"
 hint = "Your image matches a render where normals are transformed with the model matrix. Under non-uniform scaling that tilts them; transform normals with uNormalMatrix."
 hint_de = "Dein Bild entspricht einem Rendering, bei dem die Normalen mit der Modellmatrix transformiert werden. Bei nicht-uniformer Skalierung kippt das die Normalen; transformiere Normalen mit uNormalMatrix."
 
@@ -248,6 +249,7 @@ hint_de = "Dein Bild entspricht einem Rendering, bei dem die Normalen mit der Mo
 task = "diffuse"
 id = "light-vector-reversed"
 title = "the light vector points from the light to the surface"
+title_de = "der Lichtvektor zeigt vom Licht zur Oberfläche"
 hint = "Your image matches a render where L points from the light towards the surface, so the side facing away from the light is lit. Use L = normalize(uLightPos - P)."
 hint_de = "Dein Bild entspricht einem Rendering, bei dem L vom Licht zur Oberfläche zeigt, sodass die vom Licht abgewandte Seite beleuchtet ist. Verwende L = normalize(uLightPos - P)."
 )";
