@@ -307,46 +307,6 @@ void main() {
 }
 )";
 
-const char* kModelMatrixNormalsVert = R"(#version 330 core
-// Mistake: normals transformed with the model matrix.
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-
-uniform mat4 uModel;
-uniform mat4 uView;
-uniform mat4 uProjection;
-
-out vec3 vWorldPos;
-out vec3 vWorldNormal;
-
-void main() {
-    vec4 world = uModel * vec4(aPosition, 1.0);
-    vWorldPos = world.xyz;
-    vWorldNormal = mat3(uModel) * aNormal;
-    gl_Position = uProjection * uView * world;
-}
-)";
-
-const char* kLightReversedFrag = R"(#version 330 core
-// Mistake: L from the light towards the surface.
-in vec3 vWorldPos;
-in vec3 vWorldNormal;
-
-uniform vec3 uLightPos;
-uniform vec3 uLightColor;
-uniform vec3 uKd;
-uniform vec3 uAmbient;
-
-layout(location = 0) out vec4 fragColor;
-
-void main() {
-    vec3 N = normalize(vWorldNormal);
-    vec3 L = normalize(vWorldPos - uLightPos);
-    vec3 color = uAmbient * uKd + uLightColor * uKd * max(dot(N, L), 0.0);
-    fragColor = vec4(color, 1.0);
-}
-)";
-
 const char* kGradingToml = R"(# Grading file of @TITLE@: the hidden scenes tutors grade with. No
 # student kit holds this file. A shader that hard-codes a public scene's
 # light passes that scene and fails these. The keys are documented at the
@@ -378,6 +338,16 @@ camera = { eye = [0, 1, 4], target = [0, 0, 0], fov = 45 }
 light = { position = [-4, 0.5, 2] }
 resolution = [256, 256]
 )";
+
+// A known mistake: the reference's text with one passage changed, so that
+// it reads as the reference with one deliberate misconception.
+std::string mistaken(std::string text, const std::string& what, const std::string& passage,
+                     const std::string& instead) {
+  const std::string solution = "model solution";
+  text.replace(text.find(solution), solution.size(), "known mistake (" + what + ")");
+  text.replace(text.find(passage), passage.size(), instead);
+  return text;
+}
 
 std::string filled(std::string text, const std::string& id, const std::string& title) {
   for (const auto& [mark, value] : {std::pair{std::string("@ID@"), id},
@@ -441,7 +411,15 @@ Result<std::vector<fs::path>> scaffold_sheet(const SheetLayout& layout,
   }
   const fs::path mistakes = layout.reference_dir / "mistakes";
   const fs::path alternative = layout.alternatives_dir / "diffuse/eye-space";
-  const std::vector<std::pair<fs::path, const char*>> files = {
+  const std::string model_matrix_normals = mistaken(
+      kReferenceVert, "normals transformed with the model matrix",
+      "    // The normal matrix keeps normals perpendicular under non-uniform scale.\n"
+      "    vWorldNormal = uNormalMatrix * aNormal;",
+      "    vWorldNormal = mat3(uModel) * aNormal;");
+  const std::string light_reversed =
+      mistaken(kReferenceFrag, "L from the light towards the surface",
+               "normalize(uLightPos - vWorldPos)", "normalize(vWorldPos - uLightPos)");
+  const std::vector<std::pair<fs::path, std::string>> files = {
       {layout.sheet_dir / "sheet.toml", kSheetToml},
       {layout.sheet_dir / "README.md", kReadme},
       {layout.reference_dir / "diffuse.vert", kReferenceVert},
@@ -449,10 +427,10 @@ Result<std::vector<fs::path>> scaffold_sheet(const SheetLayout& layout,
       {layout.student_dir / "diffuse.vert", kTemplateVert},
       {layout.student_dir / "diffuse.frag", kTemplateFrag},
       {mistakes / "mistakes.toml", kMistakesToml},
-      {mistakes / "diffuse/model-matrix-normals/diffuse.vert", kModelMatrixNormalsVert},
+      {mistakes / "diffuse/model-matrix-normals/diffuse.vert", model_matrix_normals},
       {mistakes / "diffuse/model-matrix-normals/diffuse.frag", kReferenceFrag},
       {mistakes / "diffuse/light-vector-reversed/diffuse.vert", kReferenceVert},
-      {mistakes / "diffuse/light-vector-reversed/diffuse.frag", kLightReversedFrag},
+      {mistakes / "diffuse/light-vector-reversed/diffuse.frag", light_reversed},
       {layout.alternatives_dir / "alternatives.toml", kAlternativesToml},
       {alternative / "diffuse.vert", kEyeSpaceVert},
       {alternative / "diffuse.frag", kEyeSpaceFrag},

@@ -89,6 +89,19 @@ TEST_F(Scaffold, EveryFileItWritesLoadsAsTheFormatSays) {
   for (const auto& scene : graded->scenes) hidden += scene.hidden ? 1 : 0;
   EXPECT_EQ(hidden, 3);
   EXPECT_EQ(graded->scenes.size(), 5u);
+  // Each mistake is the reference with its one misconception.
+  const fs::path mistaken = course_ / "reference/demo/mistakes/diffuse";
+  const std::string vert = read_file(course_ / "reference/demo/diffuse.vert").value_or("");
+  const std::string wrong_vert =
+      read_file(mistaken / "model-matrix-normals/diffuse.vert").value_or("");
+  EXPECT_EQ(vert.find("mat3(uModel) * aNormal"), std::string::npos);
+  EXPECT_NE(wrong_vert.find("vWorldNormal = mat3(uModel) * aNormal;"), std::string::npos);
+  EXPECT_NE(wrong_vert.find("known mistake (normals transformed with the model matrix)"),
+            std::string::npos)
+      << wrong_vert;
+  const std::string wrong_frag =
+      read_file(mistaken / "light-vector-reversed/diffuse.frag").value_or("");
+  EXPECT_NE(wrong_frag.find("normalize(vWorldPos - uLightPos)"), std::string::npos) << wrong_frag;
   // Shader sources stay ASCII whatever the title is.
   const std::string shader = read_file(course_ / "reference/demo/diffuse.frag").value_or("");
   EXPECT_NE(shader.find("Sheet demo"), std::string::npos);
