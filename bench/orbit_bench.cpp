@@ -11,6 +11,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+// rotate_vector is an extension that newer GLM releases (Debian testing)
+// give only on request, as view_command.cpp asks.
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/rotate_vector.hpp>
 #include <string>
 
