@@ -69,6 +69,12 @@ TEST(Passes, TheCheckCommandGradesThemThroughEitherApi) {
         "check --sheet " + shadows_dir().string() + " --student " +
         (shadows_dir() / "reference").string() + " --backend " + api + " --out " +
         out.path().string());
+    // Only a build without OSMesa (Mesa 25.1 and later have none) excuses
+    // an API, as in backends_test.cpp; EGL must grade them everywhere.
+    if (std::string(api) == "osmesa" &&
+        result.output.find("this build has no OSMesa backend") != std::string::npos) {
+      continue;
+    }
     EXPECT_EQ(result.exit_code, 0) << api << ":\n" << result.output;
     EXPECT_NE(result.output.find("lit   PASS"), std::string::npos) << result.output;
   }
