@@ -409,6 +409,7 @@ Result<Image> Grader::draw(const TaskSpec& task, ProgramId program, const SceneS
   if (!b) return b.diagnostics();
   const DerivedTextures& made = derived(**prepared, textures);
   const std::vector<VertexStream> streams = vertex_streams(sheet_.contract);
+  const std::vector<TextureBinding> bound = texture_bindings(textures, made.textures);
   // One draw of the sheet's contract: the scene's mesh, or a full-screen
   // triangle, seen as `view` says.
   PassViews views;
@@ -420,7 +421,7 @@ Result<Image> Grader::draw(const TaskSpec& task, ProgramId program, const SceneS
     call.mesh = fullscreen ? &fullscreen_triangle() : &(*prepared)->mesh;
     call.streams = streams;
     call.uniforms = std::move(uniforms.value());
-    call.textures = texture_bindings(textures, made.textures);
+    call.textures = bound;
     call.targets = target_samplers(textures, drawn);
     call.width = view.width;
     call.height = view.height;
@@ -436,13 +437,17 @@ Result<Image> Grader::draw(const TaskSpec& task, ProgramId program, const SceneS
     RenderPass pass;
     pass.program = *pass_program_id;
     pass.target = pass_target(*spec, textures);
-    const bool cube = spec->target == "cube";
-    for (int face = cube ? 0 : -1; face < (cube ? 6 : 0); ++face) {
-      auto call = call_for(pass_scene(sheet_.contract, *spec, scene, face), spec->fullscreen);
+    // The scene from the pass's camera; a cube is drawn once per face.
+    const SceneSpec seen = pass_scene(sheet_.contract, *spec, scene);
+    const int faces = spec->target == "cube" ? 6 : 1;
+    for (int face = 0; face < faces; ++face) {
+      auto call = faces == 1
+                      ? call_for(seen, spec->fullscreen)
+                      : call_for(pass_scene(sheet_.contract, *spec, scene, face), spec->fullscreen);
       if (!call) return call.diagnostics();
       pass.calls.push_back(std::move(call.value()));
     }
-    views[name] = pass_view(pass_scene(sheet_.contract, *spec, scene));
+    views[name] = pass_view(seen);
     drawn.push_back(name);
     passes.push_back(std::move(pass));
   }
