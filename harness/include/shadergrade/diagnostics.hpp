@@ -22,6 +22,8 @@ struct Diagnostic {
   int column = 0;    // 1-based; 0 when unknown
   std::string message;
 
+  // "file:line:col", omitting the parts that are unknown; "" without a file.
+  std::string location() const;
   // "file:line:col: error: message", omitting the parts that are unknown.
   std::string to_string() const;
 };

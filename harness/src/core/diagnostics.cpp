@@ -14,16 +14,18 @@ const char* severity_name(Severity s) {
   return "error";
 }
 
-std::string Diagnostic::to_string() const {
-  std::string out;
-  if (!file.empty()) {
-    out += file;
-    if (line > 0) {
-      out += ':' + std::to_string(line);
-      if (column > 0) out += ':' + std::to_string(column);
-    }
-    out += ": ";
+std::string Diagnostic::location() const {
+  std::string out = file;
+  if (!file.empty() && line > 0) {
+    out += ':' + std::to_string(line);
+    if (column > 0) out += ':' + std::to_string(column);
   }
+  return out;
+}
+
+std::string Diagnostic::to_string() const {
+  std::string out = location();
+  if (!out.empty()) out += ": ";
   out += severity_name(severity);
   out += ": ";
   out += message;

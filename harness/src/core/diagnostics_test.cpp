@@ -15,6 +15,13 @@ TEST(Diagnostics, OmitsUnknownParts) {
   EXPECT_EQ((Diagnostic{Severity::note, "", 3, 0, "y"}).to_string(), "note: y");
 }
 
+TEST(Diagnostics, TheLocationIsTheMessagesPlaceAlone) {
+  EXPECT_EQ((Diagnostic{Severity::error, "a.frag", 12, 5, "x"}).location(), "a.frag:12:5");
+  EXPECT_EQ((Diagnostic{Severity::error, "a.frag", 12, 0, "x"}).location(), "a.frag:12");
+  EXPECT_EQ((Diagnostic{Severity::error, "a.frag", 0, 5, "x"}).location(), "a.frag");
+  EXPECT_EQ((Diagnostic{Severity::error, "", 3, 2, "x"}).location(), "");
+}
+
 TEST(Diagnostics, ErrorsAreDistinguishedFromWarnings) {
   Diagnostics list;
   list.warning("a", 1, "w");

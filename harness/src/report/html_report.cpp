@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "report_text.hpp"
-#include "shadergrade/lang.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/report.hpp"
@@ -101,15 +100,11 @@ class SourceLines {
 // about the same line).
 std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with_source,
                             const lang::Catalogue& w) {
-  // file:line:column as the terminal writes it (Diagnostic::to_string).
-  std::string where = d.file.empty() ? "" : d.file;
-  if (!where.empty() && d.line > 0) {
-    where += ":" + std::to_string(d.line);
-    if (d.column > 0) where += ":" + std::to_string(d.column);
-  }
+  // file:line:column as the terminal writes it.
+  const std::string where = d.location();
   std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
   if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
-  out += "<span class=severity>" + std::string(severity_label(d.severity, w)) + "</span> ";
+  out += "<span class=severity>" + severity_label(d.severity, w) + "</span> ";
   out += "<span class=message>" + esc(d.message) + "</span>";
   if (with_source) out += sources.excerpt(d.file, d.line);
   return out + "</div>\n";
@@ -156,7 +151,7 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
       hinted.emplace_back(scene.mistake->id, scene.scene_id);
       out += "<p class=hint><b>" + esc(w("html.known_mistake")) + ":</b> " + esc(hint) + "</p>\n";
     } else {
-      out += "<p class=hint><b>" + esc(std::string(w("html.same_mistake")) + " ") + "<a href=\"#" +
+      out += "<p class=hint><b>" + esc(w("report.same_mistake") + " ") + "<a href=\"#" +
              esc(task.task_id + "-" + shown->second) + "\">" + esc(shown->second) + "</a>:</b> " +
              esc(mistake_title(*scene.mistake, german)) + "</p>\n";
     }
@@ -168,10 +163,10 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
     const std::string reference = png_data_url(images->reference);
     const std::string heat = png_data_url(images->heatmap);
     out += "<div class=figures>" +
-           figure(student, w("html.student"), std::string(w("html.alt_student")) + " " + scene.scene_id) +
+           figure(student, w("html.student"), w("html.alt_student") + " " + scene.scene_id) +
            figure(reference, w("html.reference"),
-                  std::string(w("html.alt_reference")) + " " + scene.scene_id) +
-           figure(heat, w("html.heatmap"), std::string(w("html.alt_heatmap")) + " " + scene.scene_id);
+                  w("html.alt_reference") + " " + scene.scene_id) +
+           figure(heat, w("html.heatmap"), w("html.alt_heatmap") + " " + scene.scene_id);
     if (!heat.empty()) {
       out += "<div class=legend><div class=bar></div><span>" + esc(w("html.legend_same")) +
              "</span><span>" + esc(w("html.legend_different")) + "</span></div>";
@@ -262,13 +257,13 @@ window.addEventListener('load', () => {
 std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
                         const HtmlOptions& options) {
   const bool german = options.language == "de";
-  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
+  const lang::Catalogue& w = report_words(german);
   SourceLines sources;
   std::ostringstream out;
   const std::string score = points(result.score()) + " / " + points(result.max_score());
   out << "<!doctype html>\n<html lang=" << (german ? "de" : "en")
       << "><head><meta charset=utf-8><meta name=viewport content=\"width=device-width\">"
-      << "<title>" << esc(sheet.title) << ": " << score << " " << w("html.points")
+      << "<title>" << esc(sheet.title) << ": " << score << " " << w("report.points")
       << "</title>\n<style>";
   std::string style = kStyle;
   style.replace(style.find("LEGEND"), 6, legend_gradient());
@@ -284,7 +279,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     if (!result.backend.name.empty()) out << " (" << esc(backend_label(result.backend)) << ")";
     out << "</span>";
   }
-  out << "</p>\n<p class=total>" << w("html.total") << ": " << score << " " << w("html.points");
+  out << "</p>\n<p class=total>" << w("html.total") << ": " << score << " " << w("report.points");
   if (result.all_passed()) out << " &middot; " << w("html.every_task_passes");
   out << "</p>\n";
   out << diagnostics_html(result.diagnostics, sources, w);
@@ -307,9 +302,9 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
     out << "<section class=task id=\"task-" << esc(task.task_id) << "\"><h2>" << esc(task.task_id)
         << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
         << esc(verdict_label(task.verdict, german)) << "</span> <span>" << points(task.points)
-        << " / " << points(task.max_points) << " " << w("html.points") << "</span>";
+        << " / " << points(task.max_points) << " " << w("report.points") << "</span>";
     if (!any_rendered(task)) {
-      out << " <span class=task-title>" << w("html.no_scene_rendered") << "</span>";
+      out << " <span class=task-title>" << w("report.no_scene_rendered") << "</span>";
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << " <span class=task-title>" << task.scenes_passed() << " / " << task.scenes.size()
           << " " << w("html.scenes_pass") << "</span>";

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "report_text.hpp"
-#include "shadergrade/lang.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
 
@@ -239,7 +238,7 @@ std::string describe_global_change(const ImageRelation& rel, GlobalChange change
 
 std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,
                                 bool german) {
-  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
+  const lang::Catalogue& w = report_words(german);
   const Comparison& c = scene.comparison;
   const int width = scene.student.width, height = scene.student.height;
   std::string out;
@@ -304,7 +303,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                             const ImageIndex& images, const TerminalOptions& options) {
   const Style style{options.color};
   const bool german = options.german;
-  const lang::Catalogue& w = lang::catalogue(german ? "de" : "en");
+  const lang::Catalogue& w = report_words(german);
   std::ostringstream out;
   out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id << "), "
       << w("terminal.student_folder") << " " << result.student_dir << "\n";
@@ -333,9 +332,9 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     std::string verdict = verdict_label(task.verdict, german, true);
     verdict.append(verdict_width - display_width(verdict), ' ');
     out << "  " << style("1", id) << style(verdict_color(task.verdict), verdict)
-        << points(task.points) << " / " << points(task.max_points) << " " << w("terminal.points");
+        << points(task.points) << " / " << points(task.max_points) << " " << w("report.points");
     if (!any_rendered(task)) {
-      out << "   " << w("terminal.no_scene_rendered");
+      out << "   " << w("report.no_scene_rendered");
     } else if (task.verdict == Verdict::pass || task.verdict == Verdict::fail) {
       out << "   " << task.scenes_passed() << " " << w("terminal.of") << " " << task.scenes.size() << " "
           << w("terminal.scenes");
@@ -370,7 +369,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                                                                             : scene.mistake->hint;
         const std::string text = shown == hinted.end()
                                      ? hint
-                                     : std::string(w("terminal.same_mistake")) + " " + shown->second +
+                                     : w("report.same_mistake") + " " + shown->second +
                                            ": " + mistake_title(*scene.mistake, german) + ".";
         out << "         " << style("33", text) << "\n";
         if (shown == hinted.end()) hinted.emplace_back(scene.mistake->id, scene.scene_id);
@@ -384,7 +383,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     }
   }
   out << "\n  " << style("1", w("terminal.total")) << "  " << points(result.score()) << " / "
-      << points(result.max_score()) << " " << w("terminal.points");
+      << points(result.max_score()) << " " << w("report.points");
   if (result.all_passed()) {
     out << "   " << style("32", w("terminal.every_task_passes")) << "\n";
   } else {

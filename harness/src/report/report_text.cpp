@@ -1,13 +1,11 @@
 #include "report_text.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "shadergrade/files.hpp"
-#include "shadergrade/lang.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg::report_text {
@@ -24,6 +22,8 @@ std::string percent(double share) {
   if (share < 0.1) return format("%.2f%%", share * 100);
   return format("%.1f%%", share * 100);
 }
+
+const lang::Catalogue& report_words(bool german) { return lang::catalogue(german ? "de" : "en"); }
 
 std::string points(double p) { return format(p == std::floor(p) ? "%.0f" : "%.1f", p); }
 
@@ -43,7 +43,7 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
 }
 
 std::string not_rendered_reason(const SceneResult& scene, bool german) {
-  if (scene.diagnostics.empty()) return lang::catalogue(german ? "de" : "en")("scene.see_messages");
+  if (scene.diagnostics.empty()) return report_words(german)("scene.see_messages");
   std::string out;
   for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
   return out;
@@ -55,7 +55,7 @@ const std::string& mistake_title(const MistakeMatch& mistake, bool german) {
 
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance, bool german) {
   const Comparison& c = scene.comparison;
-  return lang::catalogue(german ? "de" : "en")(
+  return report_words(german)(
       "scene.statistics", {{"mean", format("%.4f", c.stats.mean)},
                            {"mean_limit", format("%.3g", tolerance.max_mean_error)},
                            {"share", percent(c.differing_share)},
@@ -66,7 +66,7 @@ std::string scene_statistics(const SceneResult& scene, const Tolerance& toleranc
 
 std::string verdict_label(Verdict verdict, bool german, bool capitals) {
   // Each language writes its capitals itself: toupper leaves an "ü".
-  return lang::catalogue(german ? "de" : "en")(std::string(capitals ? "verdict_caps." : "verdict.") +
+  return report_words(german)(std::string(capitals ? "verdict_caps." : "verdict.") +
                                                verdict_name(verdict));
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "shadergrade/lang.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/report.hpp"
 
@@ -16,6 +17,9 @@ std::string format(const char* fmt, double value);
 
 // A share as a percentage with as many digits as it needs: "0.025%", "3.1%".
 std::string percent(double share);
+
+// The sentences of a report in its language: German, or English.
+const lang::Catalogue& report_words(bool german);
 
 // Points without needless decimals: "10", "4.5".
 std::string points(double p);
