@@ -144,10 +144,10 @@ std::string with_guess(std::string message, const std::string& name, const Contr
 }
 
 // The sampler types that read each kind of target.
-bool reads(const std::string& type, const std::string& target) {
-  if (target == "cube") return type == "samplerCube";
-  if (target == "depth") return type == "sampler2D" || type == "sampler2DShadow";
-  return type == "sampler2D";
+std::vector<std::string> readers_of(const std::string& target) {
+  if (target == "cube") return {"samplerCube"};
+  if (target == "depth") return {"sampler2D", "sampler2DShadow"};
+  return {"sampler2D"};
 }
 
 }  // namespace
@@ -180,16 +180,12 @@ void check_pass_references(const Contract& contract, const TextureSettings& text
                                    recipe.pass, contract));
       continue;
     }
-    if (u && !reads(u->type, pass->target)) {
+    const std::vector<std::string> readers = readers_of(pass->target);
+    if (u && std::find(readers.begin(), readers.end(), u->type) == readers.end()) {
       diagnostics.error(file, recipe.line,
                         "uniform '" + u->name + "' is a " + u->type + ", which cannot read the " +
-                            pass->target + " target of pass '" + pass->name + "' (" +
-                            (pass->target == "cube"
-                                 ? std::string("a samplerCube does")
-                                 : pass->target == "depth"
-                                       ? std::string("a sampler2D or sampler2DShadow does")
-                                       : std::string("a sampler2D does")) +
-                            ")");
+                            pass->target + " target of pass '" + pass->name + "' (a " +
+                            join_names(readers, " or ") + " does)");
     }
     if (pass->target == "depth" && recipe.mipmaps) {
       diagnostics.error(file, recipe.line,
