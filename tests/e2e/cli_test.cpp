@@ -385,6 +385,15 @@ TEST(CheckCommand, ConcealedHiddenScenesKeepTheirNamesOnlyInTheGradesFile) {
   for (const auto& entry : fs::directory_iterator(out.path() / "phong")) {
     EXPECT_EQ(entry.path().filename().string().find("hidden"), std::string::npos) << entry.path();
   }
+  // In German the stand-in's description is German too, and the real
+  // scene's German description is not shown.
+  CommandResult german = run_shadergrade(
+      "check --sheet grading/sheet1.toml --task phong --conceal-hidden --color never --lang de "
+      "--baked --images none --student reference/sheet1/mistakes/phong/light-reversed --out '" +
+      out.path().string() + "'");
+  EXPECT_NE(german.output.find("hidden-1 (eine versteckte Szene)"), std::string::npos)
+      << german.output;
+  EXPECT_EQ(german.output.find("warmes Licht"), std::string::npos) << german.output;
 }
 
 }  // namespace

@@ -327,21 +327,37 @@ TEST_P(ConformanceSheet, ItsKitHoldsNoSolutionAndNamesNoHiddenScene) {
 }
 
 // The German report addresses the student one way, with du: so must the
-// sheet's German titles and hints.
+// sheet's German texts, wherever they are written.
 TEST_P(ConformanceSheet, ItsGermanTextsSayDu) {
   const std::regex formal(
       R"((^|[^A-Za-zÄÖÜäöüß])(Sie|Ihr|Ihre|Ihrem|Ihren|Ihrer|Ihres|Ihnen)([^A-Za-zÄÖÜäöüß]|$))");
-  const SheetSpec& sheet = public_sheet(GetParam());
-  for (const auto& task : sheet.tasks) {
-    EXPECT_FALSE(std::regex_search(task.title_de, formal)) << task.id << ": " << task.title_de;
-  }
+  auto expect_du = [&](const Translations& texts, const std::string& what) {
+    const auto german = texts.find("de");
+    if (german == texts.end()) return;
+    EXPECT_FALSE(std::regex_search(german->second, formal)) << what << ": " << german->second;
+  };
+  const SheetSpec& sheet = graded(GetParam()).sheet();
+  for (const auto& task : sheet.tasks) expect_du(task.title_translations, task.id);
+  for (const auto& scene : sheet.scenes) expect_du(scene.description_translations, scene.id);
   if (sheet.mistakes_file.empty()) return;
   auto mistakes = load_mistakes(sheet.mistakes_file, sheet.textures);
   ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
   for (const auto& m : *mistakes) {
-    EXPECT_FALSE(std::regex_search(m.hint_de, formal)) << m.task << "/" << m.id << ": " << m.hint_de;
-    EXPECT_FALSE(std::regex_search(m.title_de, formal)) << m.task << "/" << m.id << ": " << m.title_de;
+    expect_du(m.title_translations, m.task + "/" + m.id);
+    expect_du(m.hint_translations, m.task + "/" + m.id);
   }
+}
+
+// A translation that names a text the sheet does not have is a tutor's slip
+// that the sheet's loading only warns about: the suite holds it to none.
+TEST_P(ConformanceSheet, ItsTranslationsTranslateWhatItHas) {
+  auto sheet = load_sheet(graded_spec(GetParam()));
+  ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
+  EXPECT_TRUE(sheet.diagnostics().empty()) << sheet.diagnostics().to_string();
+  if (sheet->mistakes_file.empty()) return;
+  auto mistakes = load_mistakes(sheet->mistakes_file, sheet->textures);
+  ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
+  EXPECT_TRUE(mistakes.diagnostics().empty()) << mistakes.diagnostics().to_string();
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySheet, ConformanceSheet, ::testing::ValuesIn(sheets()),

@@ -20,7 +20,8 @@ TEST(MistakeCatalogue, HasAtLeastSixPerTaskWithHints) {
   std::map<std::string, int> per_task;
   for (const auto& m : catalogue()) {
     ++per_task[m.task];
-    EXPECT_FALSE(m.hint_de.empty()) << m.task << "/" << m.id << " has no German hint";
+    EXPECT_TRUE(m.hint_translations.count("de")) << m.task << "/" << m.id << " has no German hint";
+    EXPECT_TRUE(m.title_translations.count("de")) << m.task << "/" << m.id << " has no German title";
   }
   for (const char* task : {"gouraud", "phong", "normalmap", "gamma"}) {
     EXPECT_GE(per_task[task], 6) << task;

@@ -56,7 +56,8 @@ TEST(Sheet2Catalogues, HoldWhatTheSheetPromises) {
   for (const auto& m : mistakes()) {
     ++per_task[m.task];
     if (m.textures) ++in_textures[m.task];
-    EXPECT_FALSE(m.hint_de.empty()) << m.id << " has no German hint";
+    EXPECT_TRUE(m.hint_translations.count("de")) << m.id << " has no German hint";
+    EXPECT_TRUE(m.title_translations.count("de")) << m.id << " has no German title";
   }
   EXPECT_GE(per_task["lean"], 5);
   EXPECT_EQ(in_textures["lean"], 3);  // 8 bits, sRGB, averaged normals

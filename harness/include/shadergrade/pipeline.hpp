@@ -32,9 +32,9 @@ namespace sg {
 struct MistakeMatch {
   std::string id;  // a catalogue id, or several joined by '+' ("blinn+specular-not-gated")
   std::string title;
-  std::string title_de;  // "" where the catalogue has none: the German reports use `title`
   std::string hint;
-  std::string hint_de;
+  Translations title_translations;  // by language code, as MistakeSpec's
+  Translations hint_translations;
   double mean_error = 0;  // mean FLIP of the student's render against the mistake's
   double differing_share = 0;
   std::vector<std::string> parts;  // the catalogue ids: one, or those of a combination
@@ -46,6 +46,7 @@ struct MistakeMatch {
 struct SceneResult {
   std::string scene_id;
   std::string description;
+  Translations description_translations;
   bool hidden = false;
   bool rendered = false;  // false when rendering failed (see the task's diagnostics)
   // For a scene that was tried and not rendered, the messages that say why

@@ -31,15 +31,17 @@ Diagnostics write_scene_images(const CheckResult& result, const std::filesystem:
                                ImagePolicy policy, ImageIndex& index);
 
 // One or two sentences on how a failing render differs: how much of the
-// image, where, brighter or darker, which channel; in German with `german`.
+// image, where, brighter or darker, which channel; in `language` ("de").
 std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,
-                                bool german = false);
+                                std::string_view language = "en");
 
 struct TerminalOptions {
   bool color = false;
   bool verbose = false;  // also list the statistics of passing scenes
   bool quiet = false;    // only the tasks' lines, their compile messages and the total
-  bool german = false;   // task and mistake titles, hints and labels in German
+  // The report's language ("de"): its sentences, and the sheet's texts
+  // where the sheet translates them.
+  std::string language = "en";
 };
 
 // The table a student reads: a line per task with verdict and points, per

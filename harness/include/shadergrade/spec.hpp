@@ -13,6 +13,7 @@
 #include "shadergrade/compare.hpp"
 #include "shadergrade/diagnostics.hpp"
 #include "shadergrade/glsl.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg {
 
@@ -76,6 +77,8 @@ struct SceneValue {
 struct SceneSpec {
   std::string id;
   std::string description;
+  // From <spec>.<code>.toml's [scene.<id>], beside the file that defines it.
+  Translations description_translations;
   int line = 0;  // where the scene is defined in the spec
   bool hidden = false;
   MeshSpec mesh;
@@ -247,7 +250,7 @@ const std::vector<std::pair<std::string, std::string>>& pass_values();
 struct TaskSpec {
   std::string id;
   std::string title;
-  std::string title_de;
+  Translations title_translations;  // from sheet.<code>.toml's [task.<id>]
   int line = 0;
   double points = 10.0;
   std::string vertex_file;  // relative to the student's folder
@@ -308,6 +311,12 @@ Result<SheetSpec> load_sheet(const std::filesystem::path& path);
 Result<SheetSpec> parse_sheet(const std::string& text, const std::string& display_path,
                               const std::filesystem::path& dir);
 
+// The translations of a file of texts a student reads (a sheet.toml, a
+// grading file, a mistakes catalogue): each <stem>.<code>.toml beside it,
+// <code> two lowercase letters, as in sheet.de.toml. Loading the file reads
+// them; a kit copies them with it.
+std::vector<std::filesystem::path> translations_of(const std::filesystem::path& file);
+
 }  // namespace sg
 
 namespace sg {
@@ -318,9 +327,10 @@ struct MistakeSpec {
   std::string task;
   std::string id;
   std::string title;
-  std::string title_de;  // "" where the catalogue has none: the German reports use `title`
   std::string hint;
-  std::string hint_de;
+  // From the catalogue's mistakes.<code>.toml, [mistake.<task>.<id>].
+  Translations title_translations;
+  Translations hint_translations;
   std::filesystem::path dir;  // holds <task>.vert and <task>.frag (the task's file names)
   int line = 0;
   // Set for a mistake in the making of the textures rather than in the

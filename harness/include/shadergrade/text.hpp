@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,16 @@ std::string valid_utf8(std::string_view text);
 // characters other than tab and newline dropped (XML 1.0 forbids them), and
 // invalid UTF-8 repaired as valid_utf8 does.
 std::string markup_escape(std::string_view text);
+
+// The translations of a text a student reads, by language code ("de" ->
+// "..."). The text itself, in English, is kept beside them: English is the
+// language every sheet is written in, and the one a missing translation
+// falls back on.
+using Translations = std::map<std::string, std::string>;
+
+// `english` in the language `code`: its translation where there is one.
+const std::string& in_language(const std::string& english, const Translations& translations,
+                               std::string_view code);
 
 // Standard base64 (RFC 4648) with padding, for data: URLs.
 std::string base64(std::string_view bytes);

@@ -1,6 +1,8 @@
 // `shadergrade check`: grades one student's folder and reports.
 #include "check_command.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "cli_common.hpp"
 #include "relaunch.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/text.hpp"
@@ -21,17 +24,61 @@ namespace fs = std::filesystem;
 
 namespace {
 
+bool id_character(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+}
+
+// `text` with each of `names` (a hidden scene's id) replaced by its
+// stand-in where it stands as a whole id, not inside a longer word.
+std::string with_names_replaced(std::string text,
+                                const std::vector<std::pair<std::string, std::string>>& names) {
+  for (const auto& [name, stand_in] : names) {
+    std::size_t at = text.find(name);
+    while (at != std::string::npos) {
+      const std::size_t end = at + name.size();
+      const bool whole =
+          (at == 0 || !id_character(text[at - 1])) && (end == text.size() || !id_character(text[end]));
+      if (whole) text.replace(at, name.size(), stand_in);
+      at = text.find(name, whole ? at + stand_in.size() : at + 1);
+    }
+  }
+  return text;
+}
+
+Diagnostics with_names_replaced(const Diagnostics& diagnostics,
+                                const std::vector<std::pair<std::string, std::string>>& names) {
+  Diagnostics out;
+  for (Diagnostic d : diagnostics) {
+    d.message = with_names_replaced(d.message, names);
+    out.add(std::move(d));
+  }
+  return out;
+}
+
 // Hidden scenes as a student may see them: numbered, without description
-// and without images, so that feedback handed back does not give them away.
+// and without images, so that feedback handed back does not give them away,
+// not even in a message that names one (a scene that did not render).
 void conceal_hidden_scenes(CheckResult& result) {
   for (auto& task : result.tasks) {
     int n = 0;
+    std::vector<std::pair<std::string, std::string>> names;
     for (auto& scene : task.scenes) {
       if (!scene.hidden) continue;
-      scene.scene_id = "hidden-" + std::to_string(++n);
-      scene.description = "a hidden scene";
+      const std::string stand_in = "hidden-" + std::to_string(++n);
+      names.emplace_back(scene.scene_id, stand_in);
+      scene.scene_id = stand_in;
+      scene.description = lang::catalogue("en")("scene.hidden");
+      scene.description_translations.clear();
+      for (const std::string& code : lang::codes()) {
+        if (code != "en") scene.description_translations[code] = lang::catalogue(code)("scene.hidden");
+      }
       scene.reference.reset();  // write_scene_images then leaves it out
     }
+    // Longer ids first, so that no id's replacement breaks a longer one.
+    std::sort(names.begin(), names.end(),
+              [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    task.diagnostics = with_names_replaced(task.diagnostics, names);
+    for (auto& scene : task.scenes) scene.diagnostics = with_names_replaced(scene.diagnostics, names);
   }
 }
 
@@ -122,7 +169,7 @@ int check_student(Grader& grader, const CheckRun& run) {
   terminal.color = use_color(run.color);
   terminal.verbose = run.verbose;
   terminal.quiet = run.quiet;
-  terminal.german = run.language == "de";
+  terminal.language = run.language;
   std::cout << terminal_report(result, grader.sheet(), images, terminal);
   if (run.github) report_to_github(result, grader.sheet());
 

@@ -254,7 +254,10 @@ int write_gradescope_kit(const KitOptions& opt, const SheetSpec& sheet, const fs
     if (fs::exists(root / part, ec)) kit.copy(root / part);
   }
   kit.copy(fs::absolute(sheet.dir));
-  if (!sheet.mistakes_file.empty()) kit.copy(fs::absolute(sheet.mistakes_file));
+  if (!sheet.mistakes_file.empty()) {
+    kit.copy(fs::absolute(sheet.mistakes_file));
+    for (const fs::path& t : translations_of(sheet.mistakes_file)) kit.copy(fs::absolute(t));
+  }
   // The grading file, its baked images beside it: every scene, hidden ones
   // included, rendered here from the solutions, which stay here.
   const fs::path grading_in_kit = fs::relative(fs::absolute(grading), root);
@@ -265,6 +268,7 @@ int write_gradescope_kit(const KitOptions& opt, const SheetSpec& sheet, const fs
     return kExitSetup;
   }
   kit.write(root / grading_in_kit, with_baked_images(*text, baked));
+  for (const fs::path& t : translations_of(grading)) kit.copy(fs::absolute(t));
   const fs::path images = fs::absolute(staging / grading_in_kit.parent_path() / baked);
   ChildLimits limits;
   limits.wall_seconds = 3600;
@@ -353,7 +357,10 @@ int run_kit(const KitOptions& opt) {
   // The sheet: spec, contract, assets; the templates; the mistakes' hints.
   kit.copy(fs::absolute(sheet->dir));
   if (!sheet->default_student_dir.empty()) kit.copy(fs::absolute(sheet->default_student_dir));
-  if (!sheet->mistakes_file.empty()) kit.copy(fs::absolute(sheet->mistakes_file));
+  if (!sheet->mistakes_file.empty()) {
+    kit.copy(fs::absolute(sheet->mistakes_file));
+    for (const fs::path& t : translations_of(sheet->mistakes_file)) kit.copy(fs::absolute(t));
+  }
   copy_baked_images(*sheet, mistakes, kit);
   // CI for the student's repository, and the student's README. A kit made
   // from a kit (as `make package` does in one) has neither: its own

@@ -179,4 +179,11 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
+const std::string& in_language(const std::string& english, const Translations& translations,
+                               std::string_view code) {
+  if (code == "en") return english;
+  const auto it = translations.find(std::string(code));
+  return it == translations.end() || it->second.empty() ? english : it->second;
+}
+
 }  // namespace sg

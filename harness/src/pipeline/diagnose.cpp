@@ -10,6 +10,7 @@
 #include "shadergrade/contract.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/glsl.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/text.hpp"
 #include "stopwatch.hpp"
@@ -36,11 +37,8 @@ const std::vector<MistakeSpec>& Grader::mistakes() {
     mistakes_.emplace();
     if (!sheet_.mistakes_file.empty()) {
       auto loaded = load_mistakes(sheet_.mistakes_file, sheet_.textures);
-      if (loaded) {
-        *mistakes_ = std::move(loaded.value());
-      } else {
-        mistakes_diagnostics_ = loaded.diagnostics();
-      }
+      mistakes_diagnostics_ = loaded.diagnostics();  // the errors, or a translation's warnings
+      if (loaded) *mistakes_ = std::move(loaded.value());
     }
   }
   return *mistakes_;
@@ -223,9 +221,26 @@ Result<std::vector<float>> Grader::light_distance(const TaskSpec& task, const Sc
 
 namespace {
 
-const char* const kCountWords[] = {"", "one", "two", "three"};
-const char* const kCountWordsDe[] = {"", "einem", "zwei", "drei"};
-const char* const kCountWordsDeNominative[] = {"", "ein", "zwei", "drei"};
+// A count in words where the catalogue has them ("two", "zwei"), else in digits.
+std::string count_in(const lang::Catalogue& words, std::size_t n) {
+  const std::string key = "diagnose.count_" + std::to_string(n);
+  return words.has(key) ? words(key) : std::to_string(n);
+}
+
+// Each language the report may be written in, English first; `each` gets
+// its code and its catalogue.
+template <class F>
+void for_each_language(F&& each) {
+  for (const std::string& code : lang::codes()) each(code, lang::catalogue(code));
+}
+
+// Whether every text of `parts` is translated into `code`: a combination's
+// wording is given in a language only then, so that no report mixes two.
+bool all_translated(const std::vector<const MistakeSpec*>& parts, const std::string& code) {
+  return std::all_of(parts.begin(), parts.end(), [&](const MistakeSpec* part) {
+    return part->title_translations.count(code) && part->hint_translations.count(code);
+  });
+}
 
 // The match of one catalogued mistake, or of several at once (their ids
 // joined by '+'), by the comparison of the student's render with theirs.
@@ -239,37 +254,30 @@ MistakeMatch combined_match(const std::vector<const MistakeSpec*>& parts, const 
   }
   if (parts.size() == 1) {
     m.title = parts[0]->title;
-    m.title_de = parts[0]->title_de;
+    m.title_translations = parts[0]->title_translations;
     m.hint = parts[0]->hint;
-    m.hint_de = parts[0]->hint_de;
+    m.hint_translations = parts[0]->hint_translations;
     return m;
   }
-  const std::size_t n = parts.size();
-  const std::string count = n < 4 ? kCountWords[n] : std::to_string(n);
-  const std::string count_de = n < 4 ? kCountWordsDe[n] : std::to_string(n);
-  std::string titles, hints, hints_de;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const MistakeSpec& part = *parts[i];
-    std::string number = " (";
-    number.append(std::to_string(i + 1)).append(") ");
-    titles.append(i == 0 ? "" : "; and ").append(part.title);
-    hints.append(number).append(part.hint);
-    hints_de.append(number).append(part.hint_de.empty() ? part.hint : part.hint_de);
-  }
-  m.title = count + " known mistakes: " + titles;
-  m.hint = "Your image matches a render with " + count + " known mistakes at once: " + titles +
-           "." + hints;
-  // Each part's German title where the catalogue has one, else its English one.
-  std::string titles_de;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const MistakeSpec& part = *parts[i];
-    titles_de.append(i == 0 ? "" : "; und ")
-        .append(part.title_de.empty() ? part.title : part.title_de);
-  }
-  const std::string count_de_nominative = n < 4 ? kCountWordsDeNominative[n] : std::to_string(n);
-  m.title_de = count_de_nominative + " bekannte Fehler: " + titles_de;
-  m.hint_de = "Dein Bild entspricht einem Rendering mit " + count_de +
-              " bekannten Fehlern zugleich: " + titles_de + "." + hints_de;
+  for_each_language([&](const std::string& code, const lang::Catalogue& words) {
+    if (code != "en" && !all_translated(parts, code)) return;
+    std::string titles, hints;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const MistakeSpec& part = *parts[i];
+      if (i > 0) titles += words("diagnose.and_separator");
+      titles += in_language(part.title, part.title_translations, code);
+      hints.append(" (").append(std::to_string(i + 1)).append(") ");
+      hints += in_language(part.hint, part.hint_translations, code);
+    }
+    const std::string count = count_in(words, parts.size());
+    std::string title = words("diagnose.combined_title", {{"count", count}, {"titles", titles}});
+    std::string hint = words("diagnose.combined_hint", {{"count", count}, {"titles", titles}}) + hints;
+    if (code == "en") {
+      m.title = std::move(title), m.hint = std::move(hint);
+    } else {
+      m.title_translations[code] = std::move(title), m.hint_translations[code] = std::move(hint);
+    }
+  });
   return m;
 }
 
@@ -421,25 +429,35 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
         if (explains && better) best = &base, best_rms = rms, gain = fitted_gain;
       }
       if (!best) continue;
-      // Its title says what was seen, beside the other parts'.
+      // Its title says what was seen, beside the other parts', in each
+      // language its catalogue entry is translated into.
       MistakeSpec seen = *signed_mistake;
-      // A German title only where the catalogue has one: else the English
-      // title with its English addition stands in for it.
-      if (falloff) {
-        seen.title += " (recognised by how it dims the light with distance)";
-        if (!seen.title_de.empty())
-          seen.title_de += " (erkannt daran, wie es das Licht mit der Entfernung abschwächt)";
-      } else {
-        std::ostringstream factor;
-        factor.precision(2);
-        factor << gain;
-        seen.title += " (about ×" + factor.str() + ")";
-        std::string german = factor.str();
-        std::replace(german.begin(), german.end(), '.', ',');
-        if (!seen.title_de.empty()) seen.title_de += " (etwa ×" + german + ")";
-        seen.hint += " Here the light is about ×" + factor.str() + " of the sheet's.";
-        seen.hint_de += " Hier ist das Licht etwa ×" + german + " des Lichts des Blatts.";
-      }
+      seen.title_translations.clear(), seen.hint_translations.clear();
+      for_each_language([&](const std::string& code, const lang::Catalogue& words) {
+        if (code != "en" && !all_translated({signed_mistake}, code)) return;
+        const std::string& title =
+            in_language(signed_mistake->title, signed_mistake->title_translations, code);
+        const std::string& hint =
+            in_language(signed_mistake->hint, signed_mistake->hint_translations, code);
+        std::string seen_title, seen_hint = hint;
+        if (falloff) {
+          seen_title = words("diagnose.title_with_falloff", {{"title", title}});
+        } else {
+          std::ostringstream factor;
+          factor.precision(2);
+          factor << gain;
+          std::string number = factor.str();
+          std::replace(number.begin(), number.end(), '.', words("diagnose.decimal_point").front());
+          seen_title = words("diagnose.title_with_gain", {{"title", title}, {"gain", number}});
+          seen_hint = words("diagnose.hint_with_gain", {{"hint", hint}, {"gain", number}});
+        }
+        if (code == "en") {
+          seen.title = std::move(seen_title), seen.hint = std::move(seen_hint);
+        } else {
+          seen.title_translations[code] = std::move(seen_title);
+          seen.hint_translations[code] = std::move(seen_hint);
+        }
+      });
       std::vector<const MistakeSpec*> parts = best->parts;
       parts.push_back(&seen);
       return combined_match(in_catalogue_order(parts), against_reference);
@@ -517,22 +535,21 @@ void settle_equal_matches(std::vector<SceneResult>& scenes) {
       if (count > best_count) best = i, best_count = count;
     }
     MistakeMatch chosen = all[best];
-    std::string others, others_de;
     for (std::size_t i = 0; i < all.size(); ++i) {
-      if (i == best) continue;
-      chosen.drawn_the_same.push_back(all[i]);
-      others.append(others.empty() ? "" : "; or ").append(all[i].title);
-      others_de.append(others_de.empty() ? "" : "; oder ")
-          .append(all[i].title_de.empty() ? all[i].title : all[i].title_de);
+      if (i != best) chosen.drawn_the_same.push_back(all[i]);
     }
-    // The student is told that the image alone cannot decide here.
-    chosen.hint.append(" On this scene a render with another mistake looks the same: ")
-        .append(others)
-        .append(".");
-    chosen.hint_de
-        .append(" In dieser Szene sieht ein Rendering mit einem anderen Fehler gleich aus: ")
-        .append(others_de)
-        .append(".");
+    // The student is told that the image alone cannot decide here, in every
+    // language the chosen match's hint is given in.
+    for_each_language([&](const std::string& code, const lang::Catalogue& words) {
+      if (code != "en" && !chosen.hint_translations.count(code)) return;
+      std::string others;
+      for (const MistakeMatch& other : chosen.drawn_the_same) {
+        if (!others.empty()) others += words("diagnose.or_separator");
+        others += in_language(other.title, other.title_translations, code);
+      }
+      std::string& hint = code == "en" ? chosen.hint : chosen.hint_translations[code];
+      hint += words("diagnose.drawn_the_same", {{"others", others}});
+    });
     scene.mistake = std::move(chosen);
   }
 }

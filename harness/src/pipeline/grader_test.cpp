@@ -346,7 +346,7 @@ TEST_F(FakeGraderWithMistakes, AFailingRenderDrawnLikeAMistakeIsToldItsHint) {
     ASSERT_TRUE(scene.mistake.has_value()) << scene.scene_id;
     EXPECT_EQ(scene.mistake->id, "swapped");
     EXPECT_EQ(scene.mistake->hint, "Swap them back.");
-    EXPECT_EQ(scene.mistake->hint_de, "Tausche sie zurueck.");
+    EXPECT_EQ(in_language(scene.mistake->hint, scene.mistake->hint_translations, "de"), "Tausche sie zurueck.");
     EXPECT_TRUE(scene.mistake->drawn_the_same.empty());
   }
   // The mistakes' images are not kept in memory but in the cache: a second

@@ -47,6 +47,7 @@ SceneResult unrendered(const SceneSpec& scene) {
   SceneResult s;
   s.scene_id = scene.id;
   s.description = scene.description;
+  s.description_translations = scene.description_translations;
   s.hidden = scene.hidden;
   return s;
 }
@@ -623,8 +624,10 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
     }
     result.tasks.push_back(run_task(task, student_dir));
   }
-  // A broken catalogue costs the diagnosis, not the grade: say so as a warning.
-  if (options_.diagnose && !result.all_passed()) {
+  // A broken catalogue costs the diagnosis, not the grade: say so as a
+  // warning. (A translation's slip is the tutor's to see, in bake or
+  // validate: the diagnosis goes on.)
+  if (options_.diagnose && !result.all_passed() && mistakes_diagnostics().has_errors()) {
     for (const Diagnostic& d : mistakes_diagnostics()) {
       result.diagnostics.warning(d.file, d.line,
                                  "known-mistakes catalogue: " + d.message +

@@ -53,7 +53,7 @@ TEST(CheckResult, TotalsAndAllPassed) {
 
 MistakeMatch match_of(const std::string& id, double mean) {
   MistakeMatch m;
-  m.id = id, m.title = id, m.hint = "hint " + id, m.hint_de = "Hinweis " + id;
+  m.id = id, m.title = id, m.hint = "hint " + id, m.hint_translations["de"] = "Hinweis " + id;
   m.mean_error = mean;
   std::size_t at = 0;
   while (at <= id.size()) {
@@ -88,7 +88,8 @@ TEST(SettleEqualMatches, TheOtherScenesDecideATie) {
   EXPECT_EQ(scenes[0].mistake->drawn_the_same[0].id, "view-reversed");
   EXPECT_NE(scenes[0].mistake->hint.find("looks the same: view-reversed."), std::string::npos)
       << scenes[0].mistake->hint;
-  EXPECT_NE(scenes[0].mistake->hint_de.find("gleich aus: view-reversed."), std::string::npos);
+  EXPECT_NE(scenes[0].mistake->hint_translations["de"].find("gleich aus: view-reversed."),
+            std::string::npos);
   // The pair whose single part scene c shows.
   EXPECT_EQ(scenes[1].mistake->id, "specular-missing+never-normalised");
   // A match without a tie and a scene without a match stay as they were.
@@ -100,16 +101,15 @@ TEST(SettleEqualMatches, TheGermanHintNamesTheOthersByTheirGermanTitles) {
   MistakeMatch tie = match_of("blinn", 0.001);
   MistakeMatch other = match_of("view-reversed", 0.001);
   other.title = "view vector reversed";
-  other.title_de = "Blickvektor umgekehrt";
+  other.title_translations["de"] = "Blickvektor umgekehrt";
   tie.drawn_the_same.push_back(other);
   std::vector<SceneResult> scenes{failing_scene("only", tie)};
   settle_equal_matches(scenes);
   EXPECT_NE(scenes[0].mistake->hint.find("looks the same: view vector reversed."),
             std::string::npos)
       << scenes[0].mistake->hint;
-  EXPECT_NE(scenes[0].mistake->hint_de.find("gleich aus: Blickvektor umgekehrt."),
-            std::string::npos)
-      << scenes[0].mistake->hint_de;
+  const std::string& german = scenes[0].mistake->hint_translations["de"];
+  EXPECT_NE(german.find("gleich aus: Blickvektor umgekehrt."), std::string::npos) << german;
 }
 
 TEST(SettleEqualMatches, WithNothingToDecideTheFirstStays) {

@@ -129,35 +129,35 @@ std::string figure(const std::string& url, const std::string& caption, const std
 }
 
 std::string scene_card(const TaskResult& task, const SceneResult& scene, const Tolerance& tolerance,
-                       const SceneImages* images, const lang::Catalogue& w, bool german,
+                       const SceneImages* images, const lang::Catalogue& w, std::string_view language,
                        std::vector<std::pair<std::string, std::string>>& hinted) {
   std::string out = std::string("<article class=\"scene ") + (scene.passed ? "pass" : "fail") +
                     "\" id=\"" + esc(task.task_id + "-" + scene.scene_id) + "\">";
   out += std::string("<h3><span class=mark>") + (scene.passed ? w("html.pass_mark") : w("html.fail_mark")) +
          "</span> " + esc(scene.scene_id);
-  if (!scene.description.empty()) out += " <small>" + esc(scene.description) + "</small>";
+  const std::string& description = scene_description(scene, language);
+  if (!description.empty()) out += " <small>" + esc(description) + "</small>";
   out += "</h3>\n";
   if (!scene.rendered) {
     return out + "<p class=difference>" + esc(w("html.not_rendered")) + ": " +
-           esc(not_rendered_reason(scene, german)) + "</p>\n</article>\n";
+           esc(not_rendered_reason(scene, language)) + "</p>\n</article>\n";
   }
   if (!scene.passed && scene.mistake) {
     // The hint in full once per task; later scenes name the scene that showed it.
     const auto shown = std::find_if(hinted.begin(), hinted.end(),
                                     [&](const auto& h) { return h.first == scene.mistake->id; });
-    const std::string& hint =
-        german && !scene.mistake->hint_de.empty() ? scene.mistake->hint_de : scene.mistake->hint;
+    const std::string& hint = mistake_hint(*scene.mistake, language);
     if (shown == hinted.end()) {
       hinted.emplace_back(scene.mistake->id, scene.scene_id);
       out += "<p class=hint><b>" + esc(w("html.known_mistake")) + ":</b> " + esc(hint) + "</p>\n";
     } else {
       out += "<p class=hint><b>" + esc(w("report.same_mistake") + " ") + "<a href=\"#" +
              esc(task.task_id + "-" + shown->second) + "\">" + esc(shown->second) + "</a>:</b> " +
-             esc(mistake_title(*scene.mistake, german)) + "</p>\n";
+             esc(mistake_title(*scene.mistake, language)) + "</p>\n";
     }
   }
   if (!scene.passed)
-    out += "<p class=difference>" + esc(describe_difference(scene, tolerance, german)) + "</p>\n";
+    out += "<p class=difference>" + esc(describe_difference(scene, tolerance, language)) + "</p>\n";
   if (images) {
     const std::string student = png_data_url(images->student);
     const std::string reference = png_data_url(images->reference);
@@ -182,7 +182,7 @@ std::string scene_card(const TaskResult& task, const SceneResult& scene, const T
              esc(w("html.show_reference")) + "</button></div>\n";
     }
   }
-  out += "<p class=stats>" + esc(scene_statistics(scene, tolerance, german)) + "</p>\n";
+  out += "<p class=stats>" + esc(scene_statistics(scene, tolerance, language)) + "</p>\n";
   return out + "</article>\n";
 }
 
@@ -256,12 +256,12 @@ window.addEventListener('load', () => {
 
 std::string html_report(const CheckResult& result, const SheetSpec& sheet, const ImageIndex& images,
                         const HtmlOptions& options) {
-  const bool german = options.language == "de";
-  const lang::Catalogue& w = report_words(german);
+  const std::string& language = options.language;
+  const lang::Catalogue& w = report_words(language);
   SourceLines sources;
   std::ostringstream out;
   const std::string score = points(result.score()) + " / " + points(result.max_score());
-  out << "<!doctype html>\n<html lang=" << (german ? "de" : "en")
+  out << "<!doctype html>\n<html lang=" << w.code()
       << "><head><meta charset=utf-8><meta name=viewport content=\"width=device-width\">"
       << "<title>" << esc(sheet.title) << ": " << score << " " << w("report.points")
       << "</title>\n<style>";
@@ -287,7 +287,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
   out << "<nav><ul>";
   for (const auto& task : result.tasks) {
     out << "<li><a href=\"#task-" << esc(task.task_id) << "\"><span class=\"badge "
-        << verdict_class(task.verdict) << "\">" << esc(verdict_label(task.verdict, german))
+        << verdict_class(task.verdict) << "\">" << esc(verdict_label(task.verdict, language))
         << "</span> " << esc(task.task_id) << " " << points(task.points) << "/"
         << points(task.max_points) << "</a></li>";
   }
@@ -297,11 +297,10 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
   for (const auto& task : result.tasks) {
     const TaskSpec* spec = sheet.find_task(task.task_id);
     const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
-    const std::string title =
-        german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
+    const std::string& title = task_title(task, sheet, language);
     out << "<section class=task id=\"task-" << esc(task.task_id) << "\"><h2>" << esc(task.task_id)
         << " <span class=\"badge " << verdict_class(task.verdict) << "\">"
-        << esc(verdict_label(task.verdict, german)) << "</span> <span>" << points(task.points)
+        << esc(verdict_label(task.verdict, language)) << "</span> <span>" << points(task.points)
         << " / " << points(task.max_points) << " " << w("report.points") << "</span>";
     if (!any_rendered(task)) {
       out << " <span class=task-title>" << w("report.no_scene_rendered") << "</span>";
@@ -318,7 +317,7 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
       any_hidden = any_hidden || scene.hidden;
       if (!scene.rendered) {
         if (listed_as_not_rendered(task, scene)) {
-          out << scene_card(task, scene, tolerance, nullptr, w, german, hinted);
+          out << scene_card(task, scene, tolerance, nullptr, w, language, hinted);
         }
         continue;
       }
@@ -330,14 +329,15 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
         passing_without_images.push_back(&scene);
         continue;
       }
-      out << scene_card(task, scene, tolerance, scene_images, w, german, hinted);
+      out << scene_card(task, scene, tolerance, scene_images, w, language, hinted);
     }
     if (!passing_without_images.empty()) {
       out << "<p>" << w("html.passing_scenes") << ":</p><ul class=passing>";
       for (const SceneResult* scene : passing_without_images) {
         out << "<li>" << esc(scene->scene_id);
-        if (!scene->description.empty()) out << " (" << esc(scene->description) << ")";
-        out << " &middot; " << esc(scene_statistics(*scene, tolerance, german)) << "</li>";
+        const std::string& description = scene_description(*scene, language);
+        if (!description.empty()) out << " (" << esc(description) << ")";
+        out << " &middot; " << esc(scene_statistics(*scene, tolerance, language)) << "</li>";
       }
       out << "</ul>\n";
     }

@@ -237,8 +237,8 @@ std::string describe_global_change(const ImageRelation& rel, GlobalChange change
 }  // namespace
 
 std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,
-                                bool german) {
-  const lang::Catalogue& w = report_words(german);
+                                std::string_view language) {
+  const lang::Catalogue& w = report_words(language);
   const Comparison& c = scene.comparison;
   const int width = scene.student.width, height = scene.student.height;
   std::string out;
@@ -302,8 +302,8 @@ std::size_t display_width(const std::string& text) {
 std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
                             const ImageIndex& images, const TerminalOptions& options) {
   const Style style{options.color};
-  const bool german = options.german;
-  const lang::Catalogue& w = report_words(german);
+  const std::string& language = options.language;
+  const lang::Catalogue& w = report_words(language);
   std::ostringstream out;
   out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id << "), "
       << w("terminal.student_folder") << " " << result.student_dir << "\n";
@@ -321,7 +321,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
   std::size_t verdict_width = 0;
   for (Verdict v : {Verdict::pass, Verdict::fail, Verdict::error, Verdict::timeout, Verdict::crash,
                     Verdict::skipped}) {
-    verdict_width = std::max(verdict_width, display_width(verdict_label(v, german, true)) + 1);
+    verdict_width = std::max(verdict_width, display_width(verdict_label(v, language, true)) + 1);
   }
 
   for (const auto& task : result.tasks) {
@@ -329,7 +329,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     const Tolerance tolerance = spec ? spec->tolerance : Tolerance{};
     std::string id = task.task_id;
     id.resize(id_width + 2, ' ');
-    std::string verdict = verdict_label(task.verdict, german, true);
+    std::string verdict = verdict_label(task.verdict, language, true);
     verdict.append(verdict_width - display_width(verdict), ' ');
     out << "  " << style("1", id) << style(verdict_color(task.verdict), verdict)
         << points(task.points) << " / " << points(task.max_points) << " " << w("report.points");
@@ -339,9 +339,7 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
       out << "   " << task.scenes_passed() << " " << w("terminal.of") << " " << task.scenes.size() << " "
           << w("terminal.scenes");
     }
-    const std::string title =
-        german && spec && !spec->title_de.empty() ? spec->title_de : task.title;
-    out << "   " << title << "\n";
+    out << "   " << task_title(task, sheet, language) << "\n";
 
     for (const auto& d : task.diagnostics) out << "      " << d.to_string() << "\n";
     if (options.quiet) continue;
@@ -352,10 +350,11 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
       if (scene.passed && !options.verbose) continue;
       const std::string mark = scene.passed ? w("terminal.pass_mark") : w("terminal.fail_mark");
       out << "    " << style(scene.passed ? "32" : "31", mark) << " " << scene.scene_id;
-      if (!scene.description.empty()) out << style("2", " (" + scene.description + ")");
+      const std::string& description = scene_description(scene, language);
+      if (!description.empty()) out << style("2", " (" + description + ")");
       out << "\n";
       if (!scene.rendered) {
-        out << "         " << w("terminal.not_rendered") << ": " << not_rendered_reason(scene, german)
+        out << "         " << w("terminal.not_rendered") << ": " << not_rendered_reason(scene, language)
             << "\n";
         continue;
       }
@@ -365,17 +364,16 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
         const auto shown = std::find_if(hinted.begin(), hinted.end(), [&](const auto& h) {
           return h.first == scene.mistake->id;
         });
-        const std::string& hint = german && !scene.mistake->hint_de.empty() ? scene.mistake->hint_de
-                                                                            : scene.mistake->hint;
+        const std::string& hint = mistake_hint(*scene.mistake, language);
         const std::string text = shown == hinted.end()
                                      ? hint
                                      : w("report.same_mistake") + " " + shown->second +
-                                           ": " + mistake_title(*scene.mistake, german) + ".";
+                                           ": " + mistake_title(*scene.mistake, language) + ".";
         out << "         " << style("33", text) << "\n";
         if (shown == hinted.end()) hinted.emplace_back(scene.mistake->id, scene.scene_id);
       }
-      if (!scene.passed) out << "         " << describe_difference(scene, tolerance, german) << "\n";
-      out << "         " << style("2", scene_statistics(scene, tolerance, german)) << "\n";
+      if (!scene.passed) out << "         " << describe_difference(scene, tolerance, language) << "\n";
+      out << "         " << style("2", scene_statistics(scene, tolerance, language)) << "\n";
       if (auto it = images.find(scene_key(task, scene)); it != images.end()) {
         out << "         " << w("terminal.images") << ": " << display_path(it->second.strip) << "  "
             << w("terminal.images_legend") << "\n";

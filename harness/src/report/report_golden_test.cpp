@@ -234,11 +234,11 @@ MistakeMatch not_renormalised() {
   MistakeMatch m;
   m.id = "not-renormalised";
   m.title = "interpolated normal not renormalised";
-  m.title_de = "interpolierte Normale nicht neu normiert";
+  m.title_translations["de"] = "interpolierte Normale nicht neu normiert";
   m.hint =
       "Your image matches a render where the interpolated normal is not renormalised: "
       "normalize(vNormal) in the fragment shader before you light with it.";
-  m.hint_de =
+  m.hint_translations["de"] =
       "Dein Bild gleicht einem Bild, in dem die interpolierte Normale nicht neu normiert wird: "
       "normalize(vNormal) im Fragment-Shader, bevor du damit beleuchtest.";
   m.mean_error = 0.0042;
@@ -416,7 +416,7 @@ TEST_F(GoldenReport, TerminalWithFailures) {
   const CheckResult result = with_failures(gamma_source());
   expect_terminal("terminal-failing.en.txt", result, {});
   TerminalOptions german;
-  german.german = true;
+  german.language = "de";
   expect_terminal("terminal-failing.de.txt", result, german);
   TerminalOptions quiet;
   quiet.quiet = true;

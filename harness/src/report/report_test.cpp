@@ -163,12 +163,14 @@ TEST(TerminalReport, NamesAKnownMistakeOnceAndPointsBackToIt) {
   SceneResult first = failing_scene(-0.1, {5, 5, 30, 20});
   first.mistake = MistakeMatch{"not-renormalised",
                                "interpolated normal not renormalised",
-                               "",
                                "Your image matches a render where the interpolated normal is not "
                                "renormalised. Normalise N in the fragment shader.",
-                               "",
+                               {},
+                               {},
                                0.001,
-                               0};
+                               0,
+                               {},
+                               {}};
   SceneResult second = first;
   second.scene_id = "knot";
   task.scenes = {first, second};
@@ -205,11 +207,13 @@ CheckResult result_with_a_known_mistake() {
   knot.scene_id = "knot";
   knot.mistake = MistakeMatch{"not-renormalised",
                               "interpolated normal not renormalised",
-                              "",
                               "Normalise N in the fragment shader.",
-                              "",
+                              {},
+                              {},
                               0.001,
-                              0};
+                              0,
+                              {},
+                              {}};
   SceneResult torus = knot;
   torus.scene_id = "torus";
   SceneResult cube = failing_scene(0.2, {60, 70, 95, 99});
@@ -780,7 +784,7 @@ TEST(NotRendered, AnUnrenderedSceneIsListedWithWhy) {
   EXPECT_NE(text.find("    FAIL plane\n         not rendered: " + why + "\n"), std::string::npos)
       << text;
   TerminalOptions german;
-  german.german = true;
+  german.language = "de";
   EXPECT_NE(terminal_report(r, SheetSpec{}, {}, german).find("nicht gerendert: " + why),
             std::string::npos);
   const std::string html = html_report(r, SheetSpec{}, {}, {});
@@ -807,10 +811,10 @@ namespace {
 TEST(GermanReport, NamesAKnownMistakeByItsGermanTitleWhereItHasOne) {
   CheckResult r = result_with_a_known_mistake();
   for (auto& scene : r.tasks[0].scenes) {
-    if (scene.mistake) scene.mistake->title_de = "interpolierte Normale nicht neu normiert";
+    if (scene.mistake) scene.mistake->title_translations["de"] = "interpolierte Normale nicht neu normiert";
   }
   TerminalOptions german;
-  german.german = true;
+  german.language = "de";
   const std::string text = terminal_report(r, SheetSpec{}, {}, german);
   EXPECT_NE(
       text.find("Derselbe bekannte Fehler wie in knot: interpolierte Normale nicht neu normiert."),
@@ -827,7 +831,7 @@ TEST(GermanReport, NamesAKnownMistakeByItsGermanTitleWhereItHasOne) {
                 .find("Same known mistake as in knot: interpolated normal not renormalised."),
             std::string::npos);
   for (auto& scene : r.tasks[0].scenes) {
-    if (scene.mistake) scene.mistake->title_de.clear();
+    if (scene.mistake) scene.mistake->title_translations.clear();
   }
   EXPECT_NE(
       terminal_report(r, SheetSpec{}, {}, german)
@@ -849,7 +853,7 @@ TEST(GermanReport, HasNoEnglishLabels) {
   ImageIndex images;
   ASSERT_FALSE(write_scene_images(r, dir.path, ImagePolicy::all, images).has_errors());
   TerminalOptions terminal;
-  terminal.german = true;
+  terminal.language = "de";
   terminal.verbose = true;
   const std::string text = terminal_report(r, SheetSpec{}, images, terminal);
   EXPECT_NE(text.find("phong  NICHT BESTANDEN 0 / 10 Punkte   1 von 4 Szenen"), std::string::npos)

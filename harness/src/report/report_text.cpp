@@ -23,7 +23,7 @@ std::string percent(double share) {
   return format("%.1f%%", share * 100);
 }
 
-const lang::Catalogue& report_words(bool german) { return lang::catalogue(german ? "de" : "en"); }
+const lang::Catalogue& report_words(std::string_view language) { return lang::catalogue(language); }
 
 std::string points(double p) { return format(p == std::floor(p) ? "%.0f" : "%.1f", p); }
 
@@ -42,20 +42,35 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
   return task.task_id + "/" + scene.scene_id;
 }
 
-std::string not_rendered_reason(const SceneResult& scene, bool german) {
-  if (scene.diagnostics.empty()) return report_words(german)("scene.see_messages");
+std::string not_rendered_reason(const SceneResult& scene, std::string_view language) {
+  if (scene.diagnostics.empty()) return report_words(language)("scene.see_messages");
   std::string out;
   for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
   return out;
 }
 
-const std::string& mistake_title(const MistakeMatch& mistake, bool german) {
-  return german && !mistake.title_de.empty() ? mistake.title_de : mistake.title;
+const std::string& mistake_title(const MistakeMatch& mistake, std::string_view language) {
+  return in_language(mistake.title, mistake.title_translations, language);
 }
 
-std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance, bool german) {
+const std::string& mistake_hint(const MistakeMatch& mistake, std::string_view language) {
+  return in_language(mistake.hint, mistake.hint_translations, language);
+}
+
+const std::string& task_title(const TaskResult& task, const SheetSpec& sheet,
+                              std::string_view language) {
+  const TaskSpec* spec = sheet.find_task(task.task_id);
+  return spec ? in_language(task.title, spec->title_translations, language) : task.title;
+}
+
+const std::string& scene_description(const SceneResult& scene, std::string_view language) {
+  return in_language(scene.description, scene.description_translations, language);
+}
+
+std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance,
+                             std::string_view language) {
   const Comparison& c = scene.comparison;
-  return report_words(german)(
+  return report_words(language)(
       "scene.statistics", {{"mean", format("%.4f", c.stats.mean)},
                            {"mean_limit", format("%.3g", tolerance.max_mean_error)},
                            {"share", percent(c.differing_share)},
@@ -64,9 +79,9 @@ std::string scene_statistics(const SceneResult& scene, const Tolerance& toleranc
                            {"max", format("%.3f", c.stats.max)}});
 }
 
-std::string verdict_label(Verdict verdict, bool german, bool capitals) {
+std::string verdict_label(Verdict verdict, std::string_view language, bool capitals) {
   // Each language writes its capitals itself: toupper leaves an "ü".
-  return report_words(german)(std::string(capitals ? "verdict_caps." : "verdict.") +
+  return report_words(language)(std::string(capitals ? "verdict_caps." : "verdict.") +
                                                verdict_name(verdict));
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "shadergrade/lang.hpp"
 #include "shadergrade/pipeline.hpp"
@@ -18,8 +19,9 @@ std::string format(const char* fmt, double value);
 // A share as a percentage with as many digits as it needs: "0.025%", "3.1%".
 std::string percent(double share);
 
-// The sentences of a report in its language: German, or English.
-const lang::Catalogue& report_words(bool german);
+// The sentences of a report in its language ("en", "de"); English for a
+// language the command has no catalogue of.
+const lang::Catalogue& report_words(std::string_view language);
 
 // Points without needless decimals: "10", "4.5".
 std::string points(double p);
@@ -38,7 +40,7 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene);
 // Why a scene that was not rendered has no render, in a line: its own
 // messages, or where it has none (its task did not build, so no scene was
 // tried) a pointer to the task's.
-std::string not_rendered_reason(const SceneResult& scene, bool german = false);
+std::string not_rendered_reason(const SceneResult& scene, std::string_view language = "en");
 
 // Whether the reports list a scene as not rendered: one that was tried, in
 // a task that rendered others or with messages of its own. A task that
@@ -46,19 +48,23 @@ std::string not_rendered_reason(const SceneResult& scene, bool german = false);
 // messages why.
 bool listed_as_not_rendered(const TaskResult& task, const SceneResult& scene);
 
-// A known mistake's title in the report's language: the German one where
-// the catalogue has it, else the English one.
-const std::string& mistake_title(const MistakeMatch& mistake, bool german);
+// The sheet's texts in the report's language: their translation where the
+// sheet has one, else the English text.
+const std::string& mistake_title(const MistakeMatch& mistake, std::string_view language);
+const std::string& mistake_hint(const MistakeMatch& mistake, std::string_view language);
+const std::string& task_title(const TaskResult& task, const SheetSpec& sheet,
+                              std::string_view language);
+const std::string& scene_description(const SceneResult& scene, std::string_view language);
 
 // "mean FLIP 0.0123 (limit 0.05), differing 0.31% (limit 0.1%), ...", in
 // German "mittlerer FLIP 0.0123 (Grenze 0.05), ...".
 std::string scene_statistics(const SceneResult& scene, const Tolerance& tolerance,
-                             bool german = false);
+                             std::string_view language = "en");
 
 // A verdict as the terminal and the page show it: verdict_name, or for a
 // German report a German word ("nicht bestanden"); `capitals` as the
 // terminal writes it ("NICHT BESTANDEN", "ÜBERSPRUNGEN").
-std::string verdict_label(Verdict verdict, bool german, bool capitals = false);
+std::string verdict_label(Verdict verdict, std::string_view language, bool capitals = false);
 
 // The task's tolerance in the sheet (the default one for a task it lacks).
 Tolerance task_tolerance(const SheetSpec& sheet, const TaskResult& task);

@@ -79,7 +79,6 @@ mask_radius = 1
 [[task]]
 id = "diffuse"
 title = "Diffuse lighting per fragment"
-title_de = "Diffuse Beleuchtung pro Fragment"
 points = 10
 vertex = "diffuse.vert"
 fragment = "diffuse.frag"
@@ -241,17 +240,46 @@ const char* kMistakesToml = R"(# Known mistakes of @TITLE@. Each entry names a s
 task = "diffuse"
 id = "model-matrix-normals"
 title = "normals transformed with mat3(uModel) instead of uNormalMatrix"
-title_de = "Normalen mit mat3(uModel) statt mit uNormalMatrix transformiert"
 hint = "Your image matches a render where normals are transformed with the model matrix. Under non-uniform scaling that tilts them; transform normals with uNormalMatrix."
-hint_de = "Dein Bild entspricht einem Rendering, bei dem die Normalen mit der Modellmatrix transformiert werden. Bei nicht-uniformer Skalierung kippt das die Normalen; transformiere Normalen mit uNormalMatrix."
 
 [[mistake]]
 task = "diffuse"
 id = "light-vector-reversed"
 title = "the light vector points from the light to the surface"
-title_de = "der Lichtvektor zeigt vom Licht zur Oberfläche"
 hint = "Your image matches a render where L points from the light towards the surface, so the side facing away from the light is lit. Use L = normalize(uLightPos - P)."
-hint_de = "Dein Bild entspricht einem Rendering, bei dem L vom Licht zur Oberfläche zeigt, sodass die vom Licht abgewandte Seite beleuchtet ist. Verwende L = normalize(uLightPos - P)."
+)";
+
+// The German texts: a language is a file beside the one it translates.
+const char* kSheetGermanToml = R"(# The German texts of @TITLE@ (sheet.toml): [task.<id>] gives a task's
+# title, [scene.<id>] a scene's description. A text not given here reads in
+# English in a German report (--lang de).
+
+[task.diffuse]
+title = "Diffuse Beleuchtung pro Fragment"
+
+[scene.sphere-stretched]
+description = "eine Kugel, entlang x gestreckt und entlang y abgeflacht, Licht von rechts oben"
+
+[scene.torus]
+description = "ein zur Kamera geneigter Torus, ein warmes Licht links"
+)";
+
+const char* kGradingGermanToml = R"(# The German description of the hidden scene of @TITLE@ (@ID@.toml).
+
+[scene.hidden-@ID@-cube-low-light]
+description = "ein abgeflachter Würfel, um zwei Achsen gedreht, das Licht tief links"
+)";
+
+const char* kMistakesGermanToml = R"(# The German texts of the known mistakes of @TITLE@ (mistakes.toml): each
+# [mistake.<task>.<id>] gives that mistake's title and hint.
+
+[mistake.diffuse.model-matrix-normals]
+title = "Normalen mit mat3(uModel) statt mit uNormalMatrix transformiert"
+hint = "Dein Bild entspricht einem Rendering, bei dem die Normalen mit der Modellmatrix transformiert werden. Bei nicht-uniformer Skalierung kippt das die Normalen; transformiere Normalen mit uNormalMatrix."
+
+[mistake.diffuse.light-vector-reversed]
+title = "der Lichtvektor zeigt vom Licht zur Oberfläche"
+hint = "Dein Bild entspricht einem Rendering, bei dem L vom Licht zur Oberfläche zeigt, sodass die vom Licht abgewandte Seite beleuchtet ist. Verwende L = normalize(uLightPos - P)."
 )";
 
 const char* kAlternativesToml = R"(# Correct solutions of @TITLE@ written differently from the reference:
@@ -421,12 +449,14 @@ Result<std::vector<fs::path>> scaffold_sheet(const SheetLayout& layout,
                "normalize(uLightPos - vWorldPos)", "normalize(vWorldPos - uLightPos)");
   const std::vector<std::pair<fs::path, std::string>> files = {
       {layout.sheet_dir / "sheet.toml", kSheetToml},
+      {layout.sheet_dir / "sheet.de.toml", kSheetGermanToml},
       {layout.sheet_dir / "README.md", kReadme},
       {layout.reference_dir / "diffuse.vert", kReferenceVert},
       {layout.reference_dir / "diffuse.frag", kReferenceFrag},
       {layout.student_dir / "diffuse.vert", kTemplateVert},
       {layout.student_dir / "diffuse.frag", kTemplateFrag},
       {mistakes / "mistakes.toml", kMistakesToml},
+      {mistakes / "mistakes.de.toml", kMistakesGermanToml},
       {mistakes / "diffuse/model-matrix-normals/diffuse.vert", model_matrix_normals},
       {mistakes / "diffuse/model-matrix-normals/diffuse.frag", kReferenceFrag},
       {mistakes / "diffuse/light-vector-reversed/diffuse.vert", kReferenceVert},
@@ -435,6 +465,8 @@ Result<std::vector<fs::path>> scaffold_sheet(const SheetLayout& layout,
       {alternative / "diffuse.vert", kEyeSpaceVert},
       {alternative / "diffuse.frag", kEyeSpaceFrag},
       {layout.grading_file, kGradingToml},
+      {layout.grading_file.parent_path() / (layout.grading_file.stem().string() + ".de.toml"),
+       kGradingGermanToml},
   };
   // All or nothing: a sheet half written over a tutor's own files helps no one.
   Diagnostics diagnostics;

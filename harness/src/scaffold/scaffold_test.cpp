@@ -63,7 +63,7 @@ TEST_F(Scaffold, EveryFileItWritesLoadsAsTheFormatSays) {
   options.title = "Blatt 3: \"diffus\" \\ Licht";
   auto written = scaffold_sheet(layout("demo"), options);
   ASSERT_TRUE(written.ok()) << written.diagnostics().to_string();
-  EXPECT_EQ(written->size(), 15u);
+  EXPECT_EQ(written->size(), 18u);
   for (const fs::path& path : *written) EXPECT_TRUE(fs::is_regular_file(path)) << path;
 
   auto sheet = load_sheet(course_ / "exercises/demo");
@@ -75,9 +75,14 @@ TEST_F(Scaffold, EveryFileItWritesLoadsAsTheFormatSays) {
   EXPECT_EQ(sheet->reference_dir, course_ / "reference/demo");
   EXPECT_EQ(sheet->default_student_dir, course_ / "student/demo");
 
+  // Its German texts, each of which translates a text the sheet has.
+  EXPECT_TRUE(sheet.diagnostics().empty()) << sheet.diagnostics().to_string();
+  EXPECT_EQ(sheet->tasks[0].title_translations.at("de"), "Diffuse Beleuchtung pro Fragment");
   auto mistakes = load_mistakes(sheet->mistakes_file, sheet->textures);
   ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
+  EXPECT_TRUE(mistakes.diagnostics().empty()) << mistakes.diagnostics().to_string();
   EXPECT_EQ(mistakes->size(), 2u);
+  for (const MistakeSpec& m : *mistakes) EXPECT_TRUE(m.hint_translations.count("de")) << m.id;
   auto alternatives = load_alternatives(course_ / "tests/data/alternatives/demo/alternatives.toml");
   ASSERT_TRUE(alternatives.ok()) << alternatives.diagnostics().to_string();
   EXPECT_EQ(alternatives->size(), 1u);
@@ -85,6 +90,7 @@ TEST_F(Scaffold, EveryFileItWritesLoadsAsTheFormatSays) {
   // The grading file: the public scenes, the hidden one and two generated.
   auto graded = load_sheet(course_ / "grading/demo.toml");
   ASSERT_TRUE(graded.ok()) << graded.diagnostics().to_string();
+  EXPECT_TRUE(graded.diagnostics().empty()) << graded.diagnostics().to_string();
   int hidden = 0;
   for (const auto& scene : graded->scenes) hidden += scene.hidden ? 1 : 0;
   EXPECT_EQ(hidden, 3);

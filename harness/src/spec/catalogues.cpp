@@ -112,9 +112,10 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
     m.task = e.task;
     m.id = e.id;
     m.title = e.title;
-    m.title_de = (*e.table)["title_de"].value_or(std::string());
     m.hint = (*e.table)["hint"].value_or(std::string());
-    m.hint_de = (*e.table)["hint_de"].value_or(std::string());
+    // The older form of the German texts; mistakes.de.toml is the one to use.
+    if (auto de = (*e.table)["title_de"].value<std::string>()) m.title_translations["de"] = *de;
+    if (auto de = (*e.table)["hint_de"].value<std::string>()) m.hint_translations["de"] = *de;
     m.dir = e.dir;
     m.line = e.line;
     if (auto shaders = (*e.table)["shaders"].value<std::string>()) {
@@ -143,7 +144,14 @@ Result<std::vector<MistakeSpec>> load_mistakes(const fs::path& file,
     out.push_back(std::move(m));
   }
   if (diagnostics.has_errors()) return diagnostics;
-  return out;
+  spec_detail::TranslatableTexts texts(shown);
+  for (MistakeSpec& m : out) {
+    const std::string table = "mistake." + m.task + "." + m.id;
+    texts.add(table, "title", m.title_translations);
+    texts.add(table, "hint", m.hint_translations);
+  }
+  spec_detail::read_translations(file, texts, diagnostics);
+  return Result<std::vector<MistakeSpec>>(std::move(out), std::move(diagnostics));
 }
 
 Result<std::vector<AlternativeSpec>> load_alternatives(const fs::path& file) {

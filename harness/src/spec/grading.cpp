@@ -212,6 +212,9 @@ std::vector<SceneSpec> draw_scenes(const SceneSpec& base, int count, std::uint32
     scene.description = "'" + base.id + "' with " + join_names(varied) + " drawn from seed " +
                         std::to_string(seed) + " (" + std::to_string(i) + " of " +
                         std::to_string(count) + ")";
+    // The base's translations describe the base; this one reads in English
+    // unless the grading file's translation gives it.
+    scene.description_translations.clear();
     scene.line = line;
     scene.hidden = true;
     for (const Slot& slot : slots) {

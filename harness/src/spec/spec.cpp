@@ -256,7 +256,11 @@ TaskSpec read_task(const toml::table& t, const Tolerance& defaults, const std::s
   TableReader r(t, "a [[task]]", file, diagnostics);
   r.string("id", task.id, true);
   r.string("title", task.title);
-  r.string("title_de", task.title_de);
+  // The older form of a German title, kept for the sheets written with it;
+  // sheet.de.toml's [task.<id>] title is the one to use.
+  std::string title_de;
+  r.string("title_de", title_de);
+  if (!title_de.empty()) task.title_translations["de"] = title_de;
   r.number("points", task.points, 0.0, 1e6);
   r.string("vertex", task.vertex_file, true);
   r.string("fragment", task.fragment_file, true);
@@ -512,7 +516,24 @@ Result<SheetSpec> load(const fs::path& path, bool allow_grading) {
                         fs::exists(file, ec) ? "cannot read the sheet spec"
                                              : "no sheet spec here (expected a sheet.toml)");
   }
-  return parse_text(*text, file.string(), file.parent_path(), allow_grading);
+  auto sheet = parse_text(*text, file.string(), file.parent_path(), allow_grading);
+  if (!sheet) return sheet;
+  // The texts this file defines: a grading file's hidden scenes, or a public
+  // sheet's tasks and scenes (its own translations were read as it loaded).
+  SheetSpec& spec = sheet.value();
+  const bool grading = !spec.grading_file.empty();
+  TranslatableTexts texts(file.generic_string());
+  if (!grading) {
+    for (TaskSpec& task : spec.tasks) texts.add("task." + task.id, "title", task.title_translations);
+  }
+  for (SceneSpec& scene : spec.scenes) {
+    if (scene.hidden == grading) {
+      texts.add("scene." + scene.id, "description", scene.description_translations);
+    }
+  }
+  Diagnostics warnings = sheet.diagnostics();
+  read_translations(file, texts, warnings);
+  return Result<SheetSpec>(std::move(spec), std::move(warnings));
 }
 
 }  // namespace

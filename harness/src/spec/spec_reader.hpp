@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "shadergrade/diagnostics.hpp"
+#include "shadergrade/files.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/text.hpp"
 
@@ -252,5 +254,28 @@ Result<SheetSpec> load_public_sheet(const std::filesystem::path& path);
 // table); defined in grading.cpp.
 Result<SheetSpec> parse_grading(const toml::table& root, const std::string& file,
                                 const std::filesystem::path& dir);
+
+// The texts of one file that translations may give in other languages, each
+// by its table's key path and its field: "task.phong" and "title" is what a
+// translation's [task.phong] title = "..." sets.
+class TranslatableTexts {
+ public:
+  explicit TranslatableTexts(std::string source) : source_(std::move(source)) {}
+  void add(const std::string& table, const std::string& field, Translations& into);
+  Translations* find(const std::string& key) const;  // "task.phong.title"
+  std::vector<std::string> keys() const;
+  const std::string& source() const { return source_; }  // the file, for messages
+
+ private:
+  std::string source_;
+  std::map<std::string, Translations*> texts_;
+};
+
+// Reads the translations beside `file`: each <stem>.<code>.toml in its
+// folder, <code> two lowercase letters ("sheet.de.toml" beside sheet.toml).
+// Their problems are warnings: a sheet whose German text has a slip still
+// grades, and reads in English where the translation fails.
+void read_translations(const std::filesystem::path& file, TranslatableTexts& texts,
+                       Diagnostics& out);
 
 }  // namespace sg::spec_detail

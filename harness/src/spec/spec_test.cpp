@@ -214,29 +214,81 @@ TEST(Mistakes, TheCourseCatalogueLoadsAndEveryEntryHasShaders) {
   }
 }
 
-TEST(Mistakes, AnEntryMayHaveAGermanTitle) {
-  const auto dir = std::filesystem::temp_directory_path() / "sg-title-de-test";
+TEST(Mistakes, TheirTranslationsLieBesideTheCatalogue) {
+  const auto dir = std::filesystem::temp_directory_path() / "sg-translations-test";
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto file = dir / "mistakes.toml";
   std::ofstream(file) << R"([[mistake]]
 task = "phong"
 id = "ambient-missing"
 title = "ambient term missing"
-title_de = "Ambient-Anteil fehlt"
 hint = "add the ambient term"
 
 [[mistake]]
 task = "phong"
 id = "blinn"
 title = "Blinn half vector"
+title_de = "Blinns Halbvektor"
 hint = "use (R·V)^n"
 )";
+  std::ofstream(dir / "mistakes.de.toml") << R"([mistake.phong.ambient-missing]
+title = "Ambient-Anteil fehlt"
+hint = "Addiere den Ambient-Anteil."
+
+[mistake.phong.ambient-mising]
+title = "vertippt"
+)";
+  // Not a translation: the code is not two letters.
+  std::ofstream(dir / "mistakes.old.toml") << "this is not even TOML";
   auto mistakes = load_mistakes(file);
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(mistakes.ok()) << mistakes.diagnostics().to_string();
   ASSERT_EQ(mistakes->size(), 2u);
-  EXPECT_EQ((*mistakes)[0].title_de, "Ambient-Anteil fehlt");
-  EXPECT_EQ((*mistakes)[1].title_de, "");
+  const MistakeSpec& ambient = (*mistakes)[0];
+  EXPECT_EQ(in_language(ambient.title, ambient.title_translations, "de"), "Ambient-Anteil fehlt");
+  EXPECT_EQ(in_language(ambient.hint, ambient.hint_translations, "de"), "Addiere den Ambient-Anteil.");
+  EXPECT_EQ(in_language(ambient.title, ambient.title_translations, "en"), "ambient term missing");
+  // The older inline form still counts; an untranslated hint reads in English.
+  const MistakeSpec& blinn = (*mistakes)[1];
+  EXPECT_EQ(in_language(blinn.title, blinn.title_translations, "de"), "Blinns Halbvektor");
+  EXPECT_EQ(in_language(blinn.hint, blinn.hint_translations, "de"), "use (R·V)^n");
+  // A translation of a text that does not exist is a warning at its line,
+  // with the likely one; the catalogue still loads.
+  const std::string all = mistakes.diagnostics().to_string();
+  EXPECT_NE(all.find("mistakes.de.toml:6: warning: 'mistake.phong.ambient-mising.title' "
+                     "translates no text of"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("did you mean 'mistake.phong.ambient-missing.title'?"), std::string::npos)
+      << all;
+  EXPECT_EQ(all.find("mistakes.old.toml"), std::string::npos) << all;
+}
+
+TEST(Sheets, TaskTitlesAndSceneDescriptionsHaveTranslations) {
+  const std::string source = SHADERGRADE_SOURCE_DIR;
+  auto sheet = load_sheet(source + "/exercises/sheet1");
+  ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
+  EXPECT_FALSE(sheet.diagnostics().has_errors());
+  EXPECT_TRUE(sheet.diagnostics().empty()) << sheet.diagnostics().to_string();
+  for (const TaskSpec& task : sheet->tasks) {
+    EXPECT_TRUE(task.title_translations.count("de")) << task.id;
+  }
+  for (const SceneSpec& scene : sheet->scenes) {
+    EXPECT_TRUE(scene.description_translations.count("de")) << scene.id;
+  }
+  // A grading file's hidden scenes have theirs beside the grading file.
+  auto graded = load_sheet(source + "/grading/sheet1.toml");
+  ASSERT_TRUE(graded.ok()) << graded.diagnostics().to_string();
+  EXPECT_TRUE(graded.diagnostics().empty()) << graded.diagnostics().to_string();
+  int hidden_translated = 0;
+  for (const SceneSpec& scene : graded->scenes) {
+    if (scene.hidden && scene.description_translations.count("de")) ++hidden_translated;
+    if (!scene.hidden) {
+      EXPECT_TRUE(scene.description_translations.count("de")) << scene.id;
+    }
+  }
+  EXPECT_GT(hidden_translated, 0);
 }
 
 TEST(Mistakes, ASignatureMustBeOneTheHarnessKnows) {
