@@ -56,7 +56,18 @@ target_compile_definitions(sg_image PRIVATE
 add_dependencies(sg_image shadergrade_oiio)
 sg_module(compare DEPS sg_image Threads::Threads)
 sg_module(mesh DEPS sg_core glm::glm tinyobjloader::tinyobjloader)
-sg_module(glsl DEPS sg_core glslang::glslang glslang::glslang-default-resource-limits)
+
+# The message catalogues, one TOML file per language, built into sg_lang.
+file(GLOB SG_CATALOGUES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lang/*.toml)
+set(SG_CATALOGUE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/lang_catalogues.cpp)
+add_custom_command(OUTPUT ${SG_CATALOGUE_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SG_CATALOGUE_SOURCE} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/lang
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
+  DEPENDS ${SG_CATALOGUES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
+  COMMENT "Embedding the message catalogues")
+sg_module(lang DEPS sg_core tomlplusplus::tomlplusplus)
+target_sources(sg_lang PRIVATE ${SG_CATALOGUE_SOURCE})
+sg_module(glsl DEPS sg_core sg_lang glslang::glslang glslang::glslang-default-resource-limits)
 sg_module(render DEPS sg_image sg_mesh sg_glsl PkgConfig::EGL)
 if(SHADERGRADE_HAVE_OSMESA)
   target_link_libraries(sg_render PUBLIC PkgConfig::OSMESA)
@@ -80,16 +91,6 @@ sg_module(lean DEPS sg_image TEST_DEPS sg_texture)
 sg_module(uvspace DEPS sg_image sg_mesh)
 sg_module(normalbake DEPS sg_uvspace)
 sg_module(preview DEPS sg_render sg_mesh glm::glm TEST_DEPS sg_texture)
-# The message catalogues, one TOML file per language, built into sg_lang.
-file(GLOB SG_CATALOGUES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lang/*.toml)
-set(SG_CATALOGUE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/lang_catalogues.cpp)
-add_custom_command(OUTPUT ${SG_CATALOGUE_SOURCE}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${SG_CATALOGUE_SOURCE} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/lang
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
-  DEPENDS ${SG_CATALOGUES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_catalogues.cmake
-  COMMENT "Embedding the message catalogues")
-sg_module(lang DEPS tomlplusplus::tomlplusplus)
-target_sources(sg_lang PRIVATE ${SG_CATALOGUE_SOURCE})
 sg_module(spec DEPS sg_compare sg_glsl glm::glm tomlplusplus::tomlplusplus)
 sg_module(contract DEPS sg_spec sg_lean sg_render glm::glm)
 sg_module(pipeline DEPS sg_protocol sg_lang sg_contract sg_spec sg_texture sg_lean sg_render sg_compare sg_mesh nlohmann_json::nlohmann_json)

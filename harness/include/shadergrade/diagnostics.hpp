@@ -16,11 +16,25 @@ const char* severity_name(Severity s);
 
 // One message about one place. `file` is the path as the user should see it.
 struct Diagnostic {
+  Diagnostic(Severity severity_ = Severity::error, std::string file_ = {}, int line_ = 0,
+             int column_ = 0, std::string message_ = {})
+      : severity(severity_),
+        file(std::move(file_)),
+        line(line_),
+        column(column_),
+        message(std::move(message_)) {}
+
   Severity severity = Severity::error;
   std::string file;  // empty when the message is not about a file
   int line = 0;      // 1-based; 0 when unknown
   int column = 0;    // 1-based; 0 when unknown
   std::string message;
+  // For a message of the harness's own: its key in the message catalogues
+  // and its slots' values, so that a report in another language can say it
+  // there (lang::in_language). Empty for a compiler's message, which every
+  // report shows as the compiler wrote it.
+  std::string key;
+  std::vector<std::pair<std::string, std::string>> slots;
 
   // "file:line:col", omitting the parts that are unknown; "" without a file.
   std::string location() const;

@@ -11,10 +11,14 @@
 #include <utility>
 #include <vector>
 
+#include "shadergrade/diagnostics.hpp"
+
 namespace sg::lang {
 
 // The values of a sentence's slots: {{"points", "7.5"}, {"max", "10"}}.
 using Args = std::initializer_list<std::pair<std::string_view, std::string>>;
+// The same, kept: what a Diagnostic holds to be worded again later.
+using Slots = std::vector<std::pair<std::string, std::string>>;
 
 class Catalogue {
  public:
@@ -26,6 +30,7 @@ class Catalogue {
   // is the fallback's; one that no catalogue has is shown as "[key]", so a
   // missing sentence is seen, not hidden.
   std::string operator()(std::string_view key, Args args = {}) const;
+  std::string operator()(std::string_view key, const Slots& slots) const;
   bool has(std::string_view key) const;
   const std::map<std::string, std::string>& messages() const { return messages_; }
 
@@ -39,6 +44,15 @@ class Catalogue {
 const Catalogue& catalogue(std::string_view code);
 // The codes of the catalogues the command holds, English first.
 std::vector<std::string> codes();
+
+// A message of the harness's own about a place, worded in English, with its
+// key and slots kept so that a report can word it in its language.
+Diagnostic message(Severity severity, std::string file, int line, std::string key, Slots slots = {},
+                   int column = 0);
+
+// The diagnostic as a report in `code` shows it: a harness message in that
+// language, a compiler's message as it is.
+Diagnostic in_language(const Diagnostic& d, std::string_view code);
 
 // The slots a sentence names, in order: {"points", "max"}.
 std::vector<std::string> slots_of(std::string_view sentence);

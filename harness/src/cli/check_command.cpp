@@ -50,6 +50,7 @@ Diagnostics with_names_replaced(const Diagnostics& diagnostics,
   Diagnostics out;
   for (Diagnostic d : diagnostics) {
     d.message = with_names_replaced(d.message, names);
+    for (auto& [slot, value] : d.slots) value = with_names_replaced(value, names);
     out.add(std::move(d));
   }
   return out;

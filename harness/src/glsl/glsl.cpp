@@ -10,6 +10,7 @@
 #include "glsl/info_log.hpp"
 #include "glsl/interface_check.hpp"
 #include "glsl/source_text.hpp"
+#include "shadergrade/lang.hpp"
 
 namespace sg {
 
@@ -72,10 +73,8 @@ Diagnostic non_ascii_error(const std::string& path, std::string_view text, int l
   while (end < src.size() && static_cast<unsigned char>(src[end]) >= 0x80) ++end;
   const std::string shown = glsl::sanitize_utf8(src.substr(pos, end - pos));
   const int column = pos < src.size() ? static_cast<int>(pos) + 1 : 0;
-  return {Severity::error, path, line, column,
-          "'" + shown +
-              "' : unexpected token: GLSL code must be ASCII (other characters may appear only in "
-              "comments)"};
+  return lang::message(Severity::error, path, line, "glsl.non_ascii", {{"characters", shown}},
+                       column);
 }
 
 void add_compile_log(Diagnostics& out, const std::string& path, std::string_view text,
@@ -96,19 +95,14 @@ void add_compile_log(Diagnostics& out, const std::string& path, std::string_view
     out.add({e.severity, path, e.line, guess_column(text, e.line, e.message), e.message});
     ++shown;
     if (e.message.find("syntax error") != std::string::npos) {
-      out.note(path, e.line,
-               "the compiler stops at a syntax error: errors after this line are reported once "
-               "it is fixed");
+      out.add(lang::message(Severity::note, path, e.line, "glsl.stops_at_syntax_error"));
     } else if (e.message.find("memory exhausted") != std::string::npos) {
-      out.note(path, e.line,
-               "the code here nests too deeply for the compiler: split the expression or the "
-               "blocks into smaller parts");
+      out.add(lang::message(Severity::note, path, e.line, "glsl.nests_too_deeply_to_parse"));
     }
   }
   if (left_out > 0) {
-    out.note(path, 0,
-             std::to_string(left_out) +
-                 " more messages about this file are not shown: fix the ones above first");
+    out.add(lang::message(Severity::note, path, 0, "glsl.more_messages",
+                          {{"count", std::to_string(left_out)}}));
   }
 }
 
@@ -134,9 +128,7 @@ PreparedStage prepare(const ShaderSource& source, ShaderStage stage,
 }
 
 void add_internal_error(Diagnostics& out, const std::string& what) {
-  out.error("", 0,
-            "internal error while validating the shaders (" + what +
-                "); this is a fault of the harness, not of your shader: please report it");
+  out.add(lang::message(Severity::error, "", 0, "glsl.internal_error", {{"what", what}}));
 }
 
 // An error at the largest local array when the shader's local arrays hold
@@ -175,23 +167,16 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
   for (int line : facts.endless_loops) {
     // Compilers may take such a loop as never reached, or hang on it; either
     // way the code after it means nothing.
-    out.warning(p.source->path, line,
-                "this loop can never end: it has no condition and no break, return or "
-                "discard, so the GPU either hangs on it or treats the code after it as "
-                "unreachable");
+    out.add(lang::message(Severity::warning, p.source->path, line, "glsl.endless_loop"));
   }
   if (facts.compiled && facts.max_depth > kMaxSyntaxDepth) {
     // glslang copes; the GL driver's compiler recurses once per level and
     // runs out of stack (Mesa 22 crashes on a sum of some 15000 terms), so
     // such a shader would crash the grader instead of getting a verdict.
-    out.error(p.source->path, facts.deepest_line,
-              "this expression nests " +
-                  std::string(facts.depth_is_lower_bound ? "more than " : "") +
-                  std::to_string(facts.max_depth) +
-                  " levels deep (operators, calls and blocks inside each other); GPU drivers' "
-                  "compilers recurse once per level and may run out of stack, so the harness "
-                  "accepts at most " +
-                  std::to_string(kMaxSyntaxDepth) + ": split it into several statements");
+    out.add(lang::message(Severity::error, p.source->path, facts.deepest_line,
+                          facts.depth_is_lower_bound ? "glsl.nests_deeper_than" : "glsl.nests",
+                          {{"depth", std::to_string(facts.max_depth)},
+                           {"limit", std::to_string(kMaxSyntaxDepth)}}));
     return false;
   }
   if (facts.compiled && !report_private_storage(out, p, facts)) return false;

@@ -1,4 +1,5 @@
 #include "glsl/source_text.hpp"
+#include "shadergrade/lang.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -143,44 +144,34 @@ void blank_line_directives(std::string& t) {
 PreparedSource prepare_source(const std::string& path, std::string_view raw) {
   PreparedSource out;
   if (raw.size() > kMaxSourceBytes) {
-    out.issues.error(path, 0,
-                     "the file is " + format_size(raw.size()) +
-                         "; the harness accepts shaders of at most " +
-                         format_size(kMaxSourceBytes) + ": is this really the shader source?");
+    out.issues.add(lang::message(Severity::error, path, 0, "glsl.file_too_large",
+                                 {{"size", format_size(raw.size())},
+                                  {"limit", format_size(kMaxSourceBytes)}}));
     out.compilable = false;
     return out;
   }
   if (raw.empty() || only_whitespace(raw)) {
-    out.issues.error(path, 0,
-                     "the file is empty: a shader starts with `#version 330 core` and defines "
-                     "`void main()`");
+    out.issues.add(lang::message(Severity::error, path, 0, "glsl.file_empty"));
     out.compilable = false;
     return out;
   }
   if (raw.size() >= 2 &&
       ((raw[0] == '\xFF' && raw[1] == '\xFE') || (raw[0] == '\xFE' && raw[1] == '\xFF'))) {
-    out.issues.error(path, 1,
-                     "the file is encoded as UTF-16; GLSL compilers read ASCII/UTF-8 only: save it "
-                     "as UTF-8 without BOM");
+    out.issues.add(lang::message(Severity::error, path, 1, "glsl.utf16"));
     out.compilable = false;
     return out;
   }
   const auto nul_count = static_cast<std::size_t>(std::count(raw.begin(), raw.end(), '\0'));
   if (nul_count > 16 && nul_count * 10 > raw.size()) {
-    out.issues.error(path, 0,
-                     "the file looks binary (" + std::to_string(nul_count) +
-                         " NUL bytes), not like GLSL source text: check that you submitted the "
-                         "right file");
+    out.issues.add(lang::message(Severity::error, path, 0, "glsl.binary",
+                                 {{"count", std::to_string(nul_count)}}));
     out.compilable = false;
     return out;
   }
 
   std::size_t i = 0;
   if (raw.substr(0, 3) == "\xEF\xBB\xBF") {
-    out.issues.error(path, 1,
-                     "the file starts with a UTF-8 byte-order mark (BOM), which GLSL compilers "
-                     "reject: save it as UTF-8 without BOM",
-                     1);
+    out.issues.add(lang::message(Severity::error, path, 1, "glsl.bom", {}, 1));
     i = 3;
   }
 
@@ -229,19 +220,19 @@ PreparedSource prepare_source(const std::string& path, std::string_view raw) {
   blank_line_directives(out.text);
 
   if (first_nul_line != 0) {
-    std::string msg = "the file contains a NUL byte (0x00) here";
-    if (nul_count > 1) msg += " and " + std::to_string(nul_count - 1) + " more";
-    msg += "; GLSL sources are plain text: delete it (was the file saved by a binary tool?)";
-    out.issues.error(path, first_nul_line, msg, first_nul_column);
+    out.issues.add(nul_count > 1 ? lang::message(Severity::error, path, first_nul_line,
+                                                 "glsl.nul_bytes",
+                                                 {{"more", std::to_string(nul_count - 1)}},
+                                                 first_nul_column)
+                                 : lang::message(Severity::error, path, first_nul_line,
+                                                 "glsl.nul_byte", {}, first_nul_column));
   }
   if (first_bad_line != 0) {
-    std::string msg = "byte " + hex_byte(first_bad_byte) + " is not valid UTF-8";
-    if (bad_lines > 1)
-      msg += " (and " + std::to_string(bad_lines - 1) + " more lines have such bytes)";
-    msg +=
-        "; GLSL sources should be ASCII: save the file as UTF-8 and keep non-ASCII "
-        "characters out of the code";
-    out.issues.warning(path, first_bad_line, msg, first_bad_column);
+    lang::Slots slots{{"byte", hex_byte(first_bad_byte)}};
+    if (bad_lines > 1) slots.emplace_back("more", std::to_string(bad_lines - 1));
+    out.issues.add(lang::message(Severity::warning, path, first_bad_line,
+                                 bad_lines > 1 ? "glsl.invalid_utf8_lines" : "glsl.invalid_utf8",
+                                 std::move(slots), first_bad_column));
   }
   return out;
 }
@@ -278,37 +269,33 @@ Diagnostics check_version(const std::string& path, std::string_view text,
   const std::string expected = expected_version_line(options);
   const VersionDirective v = find_version(text);
   if (!v.found) {
-    d.error(path, 1,
-            "the shader must start with `" + expected +
-                "` (only comments and blank lines may come before it): add `" + expected +
-                "` as its first line");
+    d.add(lang::message(Severity::error, path, 1, "glsl.version_missing", {{"expected", expected}}));
     return d;
   }
   const std::string written = "#version " + v.number + (v.profile.empty() ? "" : " " + v.profile);
   const bool number_ok = v.number == std::to_string(options.required_version);
   if (v.number.empty()) {
-    d.error(path, v.line, "`#version` gives no version number: write `" + expected + "`");
+    d.add(lang::message(Severity::error, path, v.line, "glsl.version_without_number",
+                        {{"expected", expected}}));
   } else if (!number_ok || v.profile == "es") {
-    std::string what = "the shader declares `" + written + "`";
-    if (v.profile == "es" || v.number == "100") what += " (OpenGL ES)";
-    d.error(path, v.line,
-            what + ", but the harness compiles GLSL " +
-                std::to_string(options.required_version / 100) + "." +
-                std::to_string(options.required_version % 100 / 10) +
-                std::to_string(options.required_version % 10) +
-                (options.require_core_profile ? " core" : "") + ": write `" + expected + "`");
+    const bool es = v.profile == "es" || v.number == "100";
+    const std::string wanted = std::to_string(options.required_version / 100) + "." +
+                               std::to_string(options.required_version % 100 / 10) +
+                               std::to_string(options.required_version % 10) +
+                               (options.require_core_profile ? " core" : "");
+    d.add(lang::message(Severity::error, path, v.line,
+                        es ? "glsl.version_es" : "glsl.version_wrong",
+                        {{"written", written}, {"wanted", wanted}, {"expected", expected}}));
   } else if (v.profile.empty() || v.profile == "core") {
     // "#version 330" means the core profile.
   } else if (v.profile == "compatibility") {
     if (options.require_core_profile) {
-      d.error(path, v.line,
-              "the shader asks for the compatibility profile (`" + written +
-                  "`), but the harness uses the core profile: write `" + expected + "`");
+      d.add(lang::message(Severity::error, path, v.line, "glsl.compatibility_profile",
+                          {{"written", written}, {"expected", expected}}));
     }
   } else {
-    d.error(
-        path, v.line,
-        "`" + written + "` names an unknown profile '" + v.profile + "': write `" + expected + "`");
+    d.add(lang::message(Severity::error, path, v.line, "glsl.unknown_profile",
+                        {{"written", written}, {"profile", v.profile}, {"expected", expected}}));
   }
   return d;
 }

@@ -77,6 +77,12 @@ bool Catalogue::has(std::string_view key) const {
 }
 
 std::string Catalogue::operator()(std::string_view key, Args args) const {
+  Slots slots;
+  for (const auto& [slot, value] : args) slots.emplace_back(slot, value);
+  return (*this)(key, slots);
+}
+
+std::string Catalogue::operator()(std::string_view key, const Slots& args) const {
   auto it = messages_.find(std::string(key));
   if (it == messages_.end()) {
     if (fallback_) return (*fallback_)(key, args);
@@ -120,6 +126,20 @@ const Catalogue& catalogue(std::string_view code) {
 std::vector<std::string> codes() {
   std::vector<std::string> out;
   for (const auto& c : loaded().all) out.push_back(c->code());
+  return out;
+}
+
+Diagnostic message(Severity severity, std::string file, int line, std::string key, Slots slots,
+                   int column) {
+  Diagnostic d{severity, std::move(file), line, column, catalogue("en")(key, slots)};
+  d.key = std::move(key);
+  d.slots = std::move(slots);
+  return d;
+}
+
+Diagnostic in_language(const Diagnostic& d, std::string_view code) {
+  Diagnostic out = d;
+  if (!d.key.empty()) out.message = catalogue(code)(d.key, d.slots);
   return out;
 }
 

@@ -60,6 +60,23 @@ TEST(Catalogues, AKeyALanguageLacksIsEnglishs) {
   EXPECT_EQ(other("a", {{"n", "2"}}), "one 2");
 }
 
+// A harness message keeps its key, so each report says it in its language;
+// a compiler's message has none and reads as the compiler wrote it.
+TEST(Catalogues, AMessageIsWordedAgainInTheReportsLanguage) {
+  const Diagnostic d =
+      message(Severity::note, "phong.frag", 0, "glsl.more_messages", {{"count", "3"}});
+  EXPECT_EQ(d.to_string(),
+            "phong.frag: note: 3 more messages about this file are not shown: fix the ones above "
+            "first");
+  const Diagnostic german = in_language(d, "de");
+  EXPECT_EQ(german.message,
+            "3 weitere Meldungen zu dieser Datei werden nicht gezeigt: behebe zuerst die obigen");
+  EXPECT_EQ(german.file, "phong.frag");
+  EXPECT_EQ(german.severity, Severity::note);
+  const Diagnostic compiler(Severity::error, "phong.frag", 4, 0, "'' :  syntax error");
+  EXPECT_EQ(in_language(compiler, "de").message, "'' :  syntax error");
+}
+
 TEST(Catalogues, SlotsOfASentence) {
   EXPECT_EQ(slots_of("{a} of {b} and {a}"), (std::vector<std::string>{"a", "b", "a"}));
   EXPECT_TRUE(slots_of("none").empty());

@@ -105,7 +105,7 @@ std::string diagnostic_html(const Diagnostic& d, SourceLines& sources, bool with
   std::string out = std::string("<div class=\"diagnostic ") + severity_name(d.severity) + "\">";
   if (!where.empty()) out += "<code class=where>" + esc(where) + "</code> ";
   out += "<span class=severity>" + severity_label(d.severity, w) + "</span> ";
-  out += "<span class=message>" + esc(d.message) + "</span>";
+  out += "<span class=message>" + esc(lang::in_language(d, w.code()).message) + "</span>";
   if (with_source) out += sources.excerpt(d.file, d.line);
   return out + "</div>\n";
 }

@@ -341,7 +341,9 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
     }
     out << "   " << task_title(task, sheet, language) << "\n";
 
-    for (const auto& d : task.diagnostics) out << "      " << d.to_string() << "\n";
+    for (const auto& d : task.diagnostics) {
+      out << "      " << lang::in_language(d, language).to_string() << "\n";
+    }
     if (options.quiet) continue;
     // Known mistakes whose hint this task has shown, and the scene that showed it.
     std::vector<std::pair<std::string, std::string>> hinted;

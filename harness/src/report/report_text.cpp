@@ -45,7 +45,9 @@ std::string scene_key(const TaskResult& task, const SceneResult& scene) {
 std::string not_rendered_reason(const SceneResult& scene, std::string_view language) {
   if (scene.diagnostics.empty()) return report_words(language)("scene.see_messages");
   std::string out;
-  for (const auto& d : scene.diagnostics) out += (out.empty() ? "" : "; ") + d.message;
+  for (const auto& d : scene.diagnostics) {
+    out += (out.empty() ? "" : "; ") + lang::in_language(d, language).message;
+  }
   return out;
 }
 
