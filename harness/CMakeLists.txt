@@ -97,13 +97,18 @@ sg_module(pipeline DEPS sg_protocol sg_lang sg_contract sg_spec sg_texture sg_le
 sg_module(report DEPS sg_pipeline sg_lang nlohmann_json::nlohmann_json Threads::Threads)
 sg_module(calibrate DEPS sg_pipeline)
 sg_module(scaffold DEPS sg_core TEST_DEPS sg_spec)
-sg_module(batch DEPS sg_protocol sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
+sg_module(supervise DEPS sg_pipeline sg_protocol nlohmann_json::nlohmann_json Threads::Threads)
+sg_module(batch DEPS sg_supervise sg_protocol sg_submissions sg_core nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(shadergrade_lib INTERFACE)
-target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_scaffold sg_batch sg_pipeline sg_lean sg_uvspace sg_normalbake sg_stereo sg_preview)
+target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_scaffold sg_batch sg_supervise sg_pipeline sg_lean sg_uvspace sg_normalbake sg_stereo sg_preview)
 
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+# The command: src/cli/main.cpp and the options every command shares, the
+# grading commands (grading/), the asset and image tools (tools/) and the
+# interactive viewer (viewer/), each a thin layer over the libraries above.
+file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(shadergrade ${cli_sources})
+target_include_directories(shadergrade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(shadergrade PRIVATE shadergrade_lib CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
 target_compile_options(shadergrade PRIVATE ${SHADERGRADE_WARNINGS})
 target_compile_definitions(shadergrade PRIVATE SHADERGRADE_VERSION="${PROJECT_VERSION}")

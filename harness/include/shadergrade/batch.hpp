@@ -1,6 +1,7 @@
 // Batch grading: every submission of a course graded in child processes of
-// its own, with a time and a memory limit, results journaled as they finish
-// so that a killed run resumes, and the gradebook written at the end.
+// its own (supervise.hpp), with a time and a memory limit, results journaled
+// as they finish so that a killed run resumes, and the gradebook written at
+// the end.
 #pragma once
 
 #include <cstddef>
@@ -12,110 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "shadergrade/protocol.hpp"
 #include "shadergrade/diagnostics.hpp"
+#include "shadergrade/protocol.hpp"
+#include "shadergrade/supervise.hpp"
 
 namespace sg {
-
-// --- child processes ---------------------------------------------------------
-
-// What a child may use. The resource limits are setrlimit's; 0 means none.
-struct ChildLimits {
-  double wall_seconds = 60;            // killed (with its process group) after this
-  std::size_t memory_bytes = 0;        // address-space limit (RLIMIT_AS)
-  std::size_t output_bytes = 1 << 16;  // stdout and stderr kept, the rest dropped
-  // A backstop behind the wall clock: a child that escapes its parent's
-  // watch (the parent killed) still ends, with SIGXCPU.
-  double cpu_seconds = 0;      // RLIMIT_CPU, summed over the child's threads
-  std::size_t file_bytes = 0;  // RLIMIT_FSIZE: no file it writes grows past this
-  std::size_t open_files = 0;  // RLIMIT_NOFILE
-  std::size_t processes = 0;   // RLIMIT_NPROC: counts the user's threads, all of them
-  // Run in a fresh temporary folder (the working directory and TMPDIR,
-  // removed afterwards) and in a network namespace of its own, which has no
-  // interface but a downed loopback, where the system allows one (see
-  // isolation_support()). Paths handed to an isolated child must be absolute.
-  bool isolate = false;
-};
-
-// What isolation this system grants a child, found by trying it once.
-struct IsolationSupport {
-  bool network_namespace = false;
-  std::string how;  // "new network namespace", "user and network namespace", or why not
-};
-IsolationSupport isolation_support();
-
-// The limits a batch gives each grading child: the wall clock and memory
-// given, the others generous for a check and fatal for a runaway.
-ChildLimits grading_limits(double wall_seconds, std::size_t memory_bytes);
-
-struct ChildOutcome {
-  bool started = false;  // false when fork or exec failed (see output)
-  int exit_code = -1;    // when it exited
-  int signal = 0;        // when a signal ended it
-  bool killed_for_time = false;
-  double seconds = 0;
-  long max_rss_kb = 0;
-  std::string output;  // stdout and stderr together, truncated to output_bytes
-};
-
-// Runs argv[0] (a path) with the arguments, in a process group of its own so
-// that whatever it starts ends with it. Blocks until it ends. The child is
-// killed when the thread that started it ends.
-ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& limits);
-
-// Runs `body` in a forked child under the same limits; its return value is
-// the exit code. Only for a single-threaded caller: the child gets a copy
-// of the caller's memory but none of its other threads, so a lock another
-// thread held at the fork would stay locked in the child forever.
-ChildOutcome run_forked(const std::function<int()>& body, const ChildLimits& limits);
-
-// --- the check server (`shadergrade check --serve`) --------------------------
-//
-// One JSON object per line each way. The server first sends {"ready": true,
-// "renderer": "..."} (or {"ready": false, "error": "..."}); then every
-// request line gets one reply line, the outcome of the child that checked.
-
-struct CheckRequest {
-  std::filesystem::path student, out, json, grades;
-  std::vector<std::string> tasks;  // empty: every task
-  ChildLimits limits;
-};
-
-nlohmann::json to_json(const CheckRequest& request);
-CheckRequest check_request_from_json(const nlohmann::json& message);
-nlohmann::json to_json(const ChildOutcome& outcome);
-ChildOutcome child_outcome_from_json(const nlohmann::json& message);
-
-// A batch worker's end of a check server: started on the first check, and
-// started again after it dies. Not thread-safe: one per worker.
-class CheckServer {
- public:
-  // `argv`: the server's command line (argv[0] a path).
-  explicit CheckServer(std::vector<std::string> argv) : argv_(std::move(argv)) {}
-  ~CheckServer() { stop(); }
-  CheckServer(const CheckServer&) = delete;
-  CheckServer& operator=(const CheckServer&) = delete;
-
-  // The outcome of the check; `started` is false when no server could be
-  // had or it failed mid-way (`why_not` says why), and the caller then
-  // checks another way.
-  ChildOutcome check(const CheckRequest& request);
-  const std::string& why_not() const { return why_not_; }
-
- private:
-  bool start();
-  void stop();
-  // The next line from the server, waiting at most `seconds`.
-  std::optional<std::string> read_line(double seconds);
-
-  std::vector<std::string> argv_;
-  int pid_ = -1;
-  int to_server_ = -1;
-  int from_server_ = -1;
-  std::string pending_;  // read but not yet returned
-  std::string why_not_;
-  int failed_starts_ = 0;
-};
 
 // --- grades ------------------------------------------------------------------
 

@@ -152,7 +152,7 @@ class Grader {
   void use_backend(std::unique_ptr<Backend> backend);
 
   // A task whose verdict is already known: a hang or a crash of an earlier
-  // process on it (see relaunch.hpp), so it is not run again.
+  // process on it (see supervise.hpp), so it is not run again.
   struct Settled {
     Verdict verdict = Verdict::timeout;
     std::string message;

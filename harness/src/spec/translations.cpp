@@ -13,11 +13,11 @@ namespace fs = std::filesystem;
 std::string language_of(const fs::path& candidate, const std::string& stem) {
   const std::string name = candidate.filename().string();
   const std::string prefix = stem + ".";
-  if (name.size() != prefix.size() + 2 + 5 || !name.starts_with(prefix) ||
-      !name.ends_with(".toml"))
+  if (name.size() != prefix.size() + 2 + 5 || !name.starts_with(prefix) || !name.ends_with(".toml"))
     return {};
   const std::string code = name.substr(prefix.size(), 2);
-  const bool letters = std::all_of(code.begin(), code.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+  const bool letters =
+      std::all_of(code.begin(), code.end(), [](char c) { return c >= 'a' && c <= 'z'; });
   return letters ? code : std::string();
 }
 
@@ -26,8 +26,8 @@ namespace {
 void read_leaves(const toml::table& table, const std::string& prefix, const std::string& code,
                  const std::string& shown, TranslatableTexts& texts, Diagnostics& out) {
   for (const auto& [key, node] : table) {
-    const std::string name = prefix.empty() ? std::string(key.str())
-                                            : prefix + "." + std::string(key.str());
+    const std::string name =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (const toml::table* inner = node.as_table()) {
       read_leaves(*inner, name, code, shown, texts, out);
       continue;

@@ -1,5 +1,5 @@
 // The batch worker's end of `shadergrade check --serve` (the server itself
-// is in the CLI, cli/check_server.cpp). The two talk over a socket pair, not
+// is in the CLI, cli/grading/check_server.cpp). The two talk over a socket pair, not
 // pipes, so that a write to a server that died fails with an error instead
 // of a SIGPIPE that would end the whole batch.
 #include <fcntl.h>
@@ -14,7 +14,7 @@
 #include <chrono>
 #include <cstring>
 
-#include "shadergrade/batch.hpp"
+#include "shadergrade/supervise.hpp"
 
 namespace sg {
 

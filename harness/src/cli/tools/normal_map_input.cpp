@@ -1,4 +1,4 @@
-#include "normal_map_input.hpp"
+#include "tools/normal_map_input.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -35,7 +35,7 @@ struct CheckRun {
   double time_limit = 60;  // one compile or render
   double task_time_limit = 0;
   // Start again without a task that hangs or crashes the process (see
-  // relaunch.hpp); off in a batch, which retries each task itself.
+  // supervise.hpp); off in a batch, which retries each task itself.
   bool relaunch = false;
   std::vector<std::string> settled;  // --settled values of an earlier process
 };

@@ -26,13 +26,13 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "map_view.hpp"
 #include "shadergrade/compare.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/text.hpp"
-#include "window_image.hpp"
+#include "viewer/map_view.hpp"
+#include "viewer/window_image.hpp"
 
 namespace sg::cli {
 

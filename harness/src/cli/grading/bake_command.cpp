@@ -11,11 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "normal_map_input.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/normalbake.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
+#include "shadergrade/supervise.hpp"
+#include "tools/normal_map_input.hpp"
 
 namespace sg::cli {
 

@@ -15,6 +15,7 @@
 #include "shadergrade/licence.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/submissions.hpp"
+#include "shadergrade/supervise.hpp"
 
 namespace sg::cli {
 

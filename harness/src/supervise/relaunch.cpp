@@ -1,4 +1,5 @@
-#include "relaunch.hpp"
+// The relaunch after a crash or a timeout (supervise.hpp).
+#include "shadergrade/supervise.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -13,7 +14,7 @@
 
 #include "shadergrade/files.hpp"
 
-namespace sg::cli {
+namespace sg {
 
 namespace {
 
@@ -206,4 +207,4 @@ std::map<std::string, Grader::Settled> parse_settled(const std::vector<std::stri
   return settled;
 }
 
-}  // namespace sg::cli
+}  // namespace sg

@@ -1,5 +1,5 @@
 #define GLFW_INCLUDE_GLEXT  // the PFNGL...PROC types of GL 3
-#include "window_image.hpp"
+#include "viewer/window_image.hpp"
 
 #include <GLFW/glfw3.h>
 

@@ -6,7 +6,7 @@
 // Keys: 1 cube, 2 sphere, 3 plane, R reload, P save what the window shows,
 // Home resets the view, Esc or Q quit. Dragging orbits the camera; with
 // Shift (or the right button) it moves the light.
-#include "map_view.hpp"
+#include "viewer/map_view.hpp"
 
 #include <EGL/egl.h>
 #include <GLFW/glfw3.h>
@@ -18,11 +18,11 @@
 #include <memory>
 #include <optional>
 
-#include "normal_map_input.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/preview.hpp"
-#include "window_image.hpp"
+#include "tools/normal_map_input.hpp"
+#include "viewer/window_image.hpp"
 
 namespace sg::cli {
 

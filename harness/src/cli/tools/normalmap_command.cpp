@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "normal_map_input.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/stereo.hpp"
 #include "shadergrade/texture.hpp"
 #include "shadergrade/uvspace.hpp"
+#include "tools/normal_map_input.hpp"
 
 namespace sg::cli {
 

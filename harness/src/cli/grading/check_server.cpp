@@ -14,9 +14,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "check_command.hpp"
+#include "grading/check_command.hpp"
 #include "shadergrade/batch.hpp"
 #include "shadergrade/report.hpp"
+#include "shadergrade/supervise.hpp"
 
 namespace sg::cli {
 

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "normal_map_input.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/lean.hpp"
+#include "tools/normal_map_input.hpp"
 
 namespace sg::cli {
 

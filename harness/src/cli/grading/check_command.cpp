@@ -1,5 +1,5 @@
 // `shadergrade check`: grades one student's folder and reports.
-#include "check_command.hpp"
+#include "grading/check_command.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "relaunch.hpp"
 #include "shadergrade/lang.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
+#include "shadergrade/supervise.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg::cli {

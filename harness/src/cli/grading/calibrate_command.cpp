@@ -10,6 +10,7 @@
 #include "shadergrade/files.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
+#include "shadergrade/supervise.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg::cli {

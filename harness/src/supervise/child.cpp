@@ -28,7 +28,7 @@
 #include <thread>
 #include <vector>
 
-#include "shadergrade/batch.hpp"
+#include "shadergrade/supervise.hpp"
 
 namespace sg {
 

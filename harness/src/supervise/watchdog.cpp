@@ -1,0 +1,73 @@
+// The watchdog (supervise.hpp): a thread that looks at the grader's
+// activity five times a second.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "shadergrade/supervise.hpp"
+
+namespace sg {
+
+namespace {
+
+std::string seconds(double s) { return std::to_string(static_cast<long>(s + 0.5)); }
+
+}  // namespace
+
+Watchdog::Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds,
+                   GiveUp give_up)
+    : grader_(grader),
+      limit_(limit_seconds),
+      task_limit_(task_limit_seconds),
+      give_up_(std::move(give_up)),
+      thread_([this] { watch(); }) {}
+
+Watchdog::~Watchdog() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void Watchdog::watch() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!wake_.wait_for(lock, std::chrono::milliseconds(200), [this] { return done_; })) {
+    const Grader::Activity now = grader_.activity();
+    const auto clock = std::chrono::steady_clock::now();
+    const double step = std::chrono::duration<double>(clock - now.since).count();
+    const double task = std::chrono::duration<double>(clock - now.task_since).count();
+    std::string why;  // the same words for the same shader on any machine
+    if (!now.what.empty() && step > limit_) {
+      std::fprintf(stderr, "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
+                   limit_, now.what.c_str());
+      why = "stopped after " + seconds(limit_) +
+            " s, the time limit of one compile or render (--time-limit): does a loop in the "
+            "shader never end, or is something in it huge (a large array, a loop the "
+            "compiler unrolls)?";
+    } else if (task_limit_ > 0 && !now.task.empty() && task > task_limit_) {
+      std::fprintf(stderr,
+                   "error: gave up on task '%s' after %.0f s, its time limit, %s: does a loop "
+                   "in the shader run too long?\n",
+                   now.task.c_str(), task_limit_, now.what.c_str());
+      why = "stopped after " + seconds(task_limit_) +
+            " s, the time limit of the whole task: does a loop in the shader run too long?";
+    } else {
+      continue;
+    }
+    if (give_up_ && !now.task.empty()) {
+      std::fflush(stderr);
+      give_up_(now.task, why);
+    }
+    std::fprintf(stderr,
+                 "The tasks after it were not graded; check them alone with --task ID. "
+                 "--time-limit sets the limit.\n");
+    // For a batch, which task ran out of time, in a line of its own.
+    if (!now.task.empty()) std::fputs(protocol::timeout_task_line(now.task).c_str(), stderr);
+    std::fflush(stderr);
+    std::_Exit(protocol::kExitTimeout);
+  }
+}
+
+}  // namespace sg
