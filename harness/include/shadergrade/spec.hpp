@@ -271,6 +271,7 @@ struct SheetSpec {
   std::filesystem::path grading_file;
   std::string id;
   std::string title;
+  Translations title_translations;  // from sheet.<code>.toml's [sheet] title
   std::string version;  // bumped when scenes or tolerances change
   double pixels_per_degree = 67.0206;
   std::filesystem::path reference_dir;     // solution shaders (may be absent)

@@ -263,12 +263,12 @@ std::string html_report(const CheckResult& result, const SheetSpec& sheet, const
   const std::string score = points(result.score()) + " / " + points(result.max_score());
   out << "<!doctype html>\n<html lang=" << w.code()
       << "><head><meta charset=utf-8><meta name=viewport content=\"width=device-width\">"
-      << "<title>" << esc(sheet.title) << ": " << score << " " << w("report.points")
+      << "<title>" << esc(in_language(sheet.title, sheet.title_translations, language)) << ": " << score << " " << w("report.points")
       << "</title>\n<style>";
   std::string style = kStyle;
   style.replace(style.find("LEGEND"), 6, legend_gradient());
   out << style << "</style></head>\n<body>\n";
-  out << "<h1>" << esc(sheet.title) << "</h1>\n<p class=meta>" << esc(result.student_dir);
+  out << "<h1>" << esc(in_language(sheet.title, sheet.title_translations, language)) << "</h1>\n<p class=meta>" << esc(result.student_dir);
   if (!result.renderer.empty()) {
     out << " &middot; <span class=renderer";
     if (!result.backend.name.empty()) {

@@ -305,7 +305,8 @@ std::string terminal_report(const CheckResult& result, const SheetSpec& sheet,
   const std::string& language = options.language;
   const lang::Catalogue& w = report_words(language);
   std::ostringstream out;
-  out << style("1", "shadergrade check") << ": " << sheet.title << " (" << result.sheet_id << "), "
+  out << style("1", "shadergrade check") << ": "
+      << in_language(sheet.title, sheet.title_translations, language) << " (" << result.sheet_id << "), "
       << w("terminal.student_folder") << " " << result.student_dir << "\n";
   if (!result.renderer.empty()) {
     out << w("terminal.renderer") << ": " << result.renderer;

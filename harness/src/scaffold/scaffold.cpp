@@ -250,9 +250,13 @@ hint = "Your image matches a render where L points from the light towards the su
 )";
 
 // The German texts: a language is a file beside the one it translates.
-const char* kSheetGermanToml = R"(# The German texts of @TITLE@ (sheet.toml): [task.<id>] gives a task's
-# title, [scene.<id>] a scene's description. A text not given here reads in
-# English in a German report (--lang de).
+const char* kSheetGermanToml = R"(# The German texts of @TITLE@ (sheet.toml): [sheet] gives its title,
+# [task.<id>] a task's title, [scene.<id>] a scene's description. A text not
+# given here reads in English in a German report (--lang de). Its title is
+# the English one until you write it in German.
+
+[sheet]
+title = "@TITLE@"
 
 [task.diffuse]
 title = "Diffuse Beleuchtung pro Fragment"

@@ -524,6 +524,7 @@ Result<SheetSpec> load(const fs::path& path, bool allow_grading) {
   const bool grading = !spec.grading_file.empty();
   TranslatableTexts texts(file.generic_string());
   if (!grading) {
+    texts.add("sheet", "title", spec.title_translations);
     for (TaskSpec& task : spec.tasks) texts.add("task." + task.id, "title", task.title_translations);
   }
   for (SceneSpec& scene : spec.scenes) {

@@ -271,6 +271,8 @@ TEST(Sheets, TaskTitlesAndSceneDescriptionsHaveTranslations) {
   ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
   EXPECT_FALSE(sheet.diagnostics().has_errors());
   EXPECT_TRUE(sheet.diagnostics().empty()) << sheet.diagnostics().to_string();
+  EXPECT_EQ(in_language(sheet->title, sheet->title_translations, "de"),
+            "Blatt 1: lokale Beleuchtung");
   for (const TaskSpec& task : sheet->tasks) {
     EXPECT_TRUE(task.title_translations.count("de")) << task.id;
   }
