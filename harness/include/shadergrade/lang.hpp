@@ -17,7 +17,10 @@ namespace sg::lang {
 
 // The values of a sentence's slots: {{"points", "7.5"}, {"max", "10"}}.
 using Args = std::initializer_list<std::pair<std::string_view, std::string>>;
-// The same, kept: what a Diagnostic holds to be worded again later.
+// The same, kept: what a Diagnostic holds to be worded again later. A slot
+// named "@name" holds a key instead of a value: that key's sentence, worded
+// with the other slots in the same language, fills {name} (a clause that
+// varies, such as "did you mean ...?" or what the contract offers).
 using Slots = std::vector<std::pair<std::string, std::string>>;
 
 class Catalogue {

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shadergrade/lang.hpp"
 #include "shadergrade/text.hpp"
 
 namespace sg::glsl {
@@ -34,9 +35,16 @@ SourceIndex::Place place_of(const StageView& stage, const DeclaredVariable& v) {
   return stage.index.find_declaration(name, words_for(v.kind));
 }
 
-void error_at(Diagnostics& d, const StageView& stage, const DeclaredVariable& v, std::string msg) {
+// A message of the catalogues' [interface] section at the declaration of `v`.
+void say_at(Diagnostics& d, Severity severity, const StageView& stage, const DeclaredVariable& v,
+            const std::string& key, lang::Slots slots) {
   const SourceIndex::Place p = place_of(stage, v);
-  d.error(stage.path, p.line, std::move(msg), p.column);
+  d.add(lang::message(severity, stage.path, p.line, "interface." + key, std::move(slots), p.column));
+}
+
+void error_at(Diagnostics& d, const StageView& stage, const DeclaredVariable& v,
+              const std::string& key, lang::Slots slots) {
+  say_at(d, Severity::error, stage, v, key, std::move(slots));
 }
 
 const InterfaceVariable* find(const std::vector<InterfaceVariable>& list, std::string_view name) {
@@ -86,12 +94,17 @@ std::string quoted_code(std::string_view code) {
   return s;
 }
 
-// "did you mean" sentence, or the fallback advice.
-std::string suggestion(std::string_view name, const std::vector<InterfaceVariable>& allowed,
-                       std::string_view otherwise) {
+// The slots of a "did you mean" clause, or of the fallback advice (a key of
+// the [interface] section), as {advice}.
+void add_suggestion(lang::Slots& slots, std::string_view name,
+                    const std::vector<InterfaceVariable>& allowed, const std::string& otherwise) {
   const std::string near = closest_name(name, names_of(allowed));
-  if (!near.empty()) return " Did you mean '" + near + "'?";
-  return std::string(otherwise);
+  if (!near.empty()) {
+    slots.emplace_back("@advice", "interface.did_you_mean");
+    slots.emplace_back("guess", near);
+  } else {
+    slots.emplace_back("@advice", "interface." + otherwise);
+  }
 }
 
 // A float vector wider than the attribute data: GL fills the missing
@@ -113,42 +126,56 @@ bool names_a_tangent(std::string_view name) {
   return lower.find("tangent") != std::string::npos || lower.find("binormal") != std::string::npos;
 }
 
-std::string qualifier_word(const DeclaredVariable& v) {
-  return v.interpolation.empty() ? "declared without an interpolation qualifier"
-                                 : "`" + v.interpolation + "`";
+// The slots of `v`'s interpolation qualifier as {<name>}: "`flat`", or
+// "declared without an interpolation qualifier".
+void add_qualifier(lang::Slots& slots, const std::string& name, const DeclaredVariable& v) {
+  if (v.interpolation.empty()) {
+    slots.emplace_back("@" + name, "interface.no_qualifier");
+  } else {
+    slots.emplace_back("@" + name, "interface." + name);
+    slots.emplace_back(name + "_word", v.interpolation);
+  }
 }
 
 }  // namespace
 
 Diagnostics check_uniforms(const StageView& stage, const ShaderInterface& contract) {
   Diagnostics d;
-  const std::string allowed = contract.uniforms.empty()
-                                  ? "the harness sets no uniforms for this task"
-                                  : "the harness sets only " + list_names(contract.uniforms, false);
+  // What the contract offers, as {allowed}.
+  const lang::Slots allowed =
+      contract.uniforms.empty()
+          ? lang::Slots{{"@allowed", "interface.sets_no_uniforms"}}
+          : lang::Slots{{"@allowed", "interface.sets_only"},
+                        {"uniforms", list_names(contract.uniforms, false)}};
+  auto with_allowed = [&](lang::Slots slots) {
+    slots.insert(slots.end(), allowed.begin(), allowed.end());
+    return slots;
+  };
   for (const DeclaredVariable& v : stage.facts.globals) {
     if (v.builtin) continue;
     if (v.kind == StorageKind::uniform_block) {
-      std::string example =
-          contract.uniforms.empty()
-              ? std::string("")
-              : ", e.g. `" + declaration(contract.uniforms.front(), "uniform") + "`";
-      error_at(d, stage, v,
-               "uniform block '" + v.type + "' is not part of the contract; " + allowed +
-                   ", as plain uniforms: declare each one on its own" + example);
+      lang::Slots slots = with_allowed({{"block", v.type}});
+      if (contract.uniforms.empty()) {
+        slots.emplace_back("@example", "interface.nothing");
+      } else {
+        slots.emplace_back("@example", "interface.for_example");
+        slots.emplace_back("declaration", declaration(contract.uniforms.front(), "uniform"));
+      }
+      error_at(d, stage, v, "uniform_block_not_in_contract", std::move(slots));
       continue;
     }
     if (v.kind != StorageKind::uniform) continue;
     const InterfaceVariable* c = find(contract.uniforms, v.name);
     if (c == nullptr) {
-      error_at(d, stage, v,
-               "uniform '" + v.name + "' is not part of the contract; " + allowed + "." +
-                   suggestion(v.name, contract.uniforms,
-                              " Remove it: use one of these, or a constant in the shader."));
+      lang::Slots slots = with_allowed({{"name", v.name}});
+      add_suggestion(slots, v.name, contract.uniforms, "remove_uniform");
+      error_at(d, stage, v, "uniform_not_in_contract", std::move(slots));
     } else if (v.type != c->type) {
-      error_at(d, stage, v,
-               "uniform '" + v.name + "' is declared as " + v.type +
-                   " but the contract defines it as " + c->type + ": write `" +
-                   declaration({c->name, c->type, -1}, "uniform") + "`");
+      error_at(d, stage, v, "uniform_type",
+               {{"name", v.name},
+                {"type", v.type},
+                {"contract_type", c->type},
+                {"fix", declaration({c->name, c->type, -1}, "uniform")}});
     }
   }
   return d;
@@ -165,57 +192,42 @@ Diagnostics check_attributes(const StageView& vertex, const ShaderInterface& con
         if (a.location == v.location && find(vertex.facts.globals, a.name, StorageKind::input) == nullptr)
           c = &a;
       if (c != nullptr && (v.type == c->type || is_wider_float_vector(v.type, c->type))) {
-        const SourceIndex::Place p = place_of(vertex, v);
-        d.warning(vertex.path, p.line,
-                  "vertex input '" + v.name + "' is at location " + std::to_string(v.location) +
-                      ", where the harness feeds '" + c->name + "', so this works; the contract " +
-                      "names it " + quoted_code(declaration(*c, "in")),
-                  p.column);
+        say_at(d, Severity::warning, vertex, v, "attribute_fed_by_location",
+               {{"name", v.name},
+                {"location", std::to_string(v.location)},
+                {"fed", c->name},
+                {"fix", quoted_code(declaration(*c, "in"))}});
         continue;
       }
     }
     if (c == nullptr) {
-      const std::string allowed =
-          contract.attributes.empty()
-              ? "the harness feeds no vertex attributes"
-              : "the harness feeds only " + list_names(contract.attributes, true);
-      std::string advice = " Remove it, or compute the value from these.";
-      if (names_a_tangent(v.name)) {
-        // A vertex alone has no neighbours to take a tangent from.
-        advice =
-            " A tangent cannot be computed per vertex from these: remove it, and build the "
-            "frame in the fragment shader from dFdx/dFdy of the position and of the texture "
-            "coordinates.";
+      lang::Slots slots{{"name", v.name}};
+      if (contract.attributes.empty()) {
+        slots.emplace_back("@allowed", "interface.feeds_no_attributes");
+      } else {
+        slots.emplace_back("@allowed", "interface.feeds_only");
+        slots.emplace_back("attributes", list_names(contract.attributes, true));
       }
-      error_at(d, vertex, v,
-               "vertex input '" + v.name + "' is not part of the contract; " + allowed + "." +
-                   suggestion(v.name, contract.attributes, advice));
+      // A vertex alone has no neighbours to take a tangent from.
+      add_suggestion(slots, v.name, contract.attributes,
+                     names_a_tangent(v.name) ? "no_tangent_per_vertex" : "remove_attribute");
+      error_at(d, vertex, v, "attribute_not_in_contract", std::move(slots));
       continue;
     }
     const std::string fix = quoted_code(declaration(*c, "in"));
     if (v.type != c->type) {
-      const SourceIndex::Place p = place_of(vertex, v);
-      if (is_wider_float_vector(v.type, c->type)) {
-        d.warning(vertex.path, p.line,
-                  "attribute '" + v.name + "' is declared as " + v.type +
-                      " but the harness feeds it as " + c->type +
-                      "; OpenGL fills the missing components (w = 1), so this works, but the "
-                      "contract says " +
-                      fix,
-                  p.column);
-      } else {
-        d.error(vertex.path, p.line,
-                "attribute '" + v.name + "' is declared as " + v.type +
-                    " but the harness feeds it as " + c->type + ": write " + fix,
-                p.column);
-      }
+      const bool wider = is_wider_float_vector(v.type, c->type);
+      say_at(d, wider ? Severity::warning : Severity::error, vertex, v,
+             wider ? "attribute_wider" : "attribute_type",
+             {{"name", v.name}, {"type", v.type}, {"contract_type", c->type}, {"fix", fix}});
     }
     // Without an explicit location the renderer binds the attribute by name.
     if (v.location >= 0 && c->location >= 0 && v.location != c->location) {
-      error_at(d, vertex, v,
-               "attribute '" + v.name + "' is at location " + std::to_string(v.location) +
-                   " but the harness feeds it at location " + std::to_string(c->location) +
-                   ": write " + fix);
+      error_at(d, vertex, v, "attribute_location",
+               {{"name", v.name},
+                {"location", std::to_string(v.location)},
+                {"contract_location", std::to_string(c->location)},
+                {"fix", fix}});
     }
   }
   return d;
@@ -253,23 +265,25 @@ Diagnostics check_outputs(const StageView& fragment, const ShaderInterface& cont
     const InterfaceVariable& c = contract.outputs[i];
     const std::string fix = quoted_code(declaration(c, "out"));
     if (v->type != c.type) {
-      error_at(d, fragment, *v,
-               "fragment output '" + v->name + "' is declared as " + v->type +
-                   " but the contract defines it as " + c.type + ": write " + fix);
+      error_at(d, fragment, *v, "output_type",
+               {{"name", v->name}, {"type", v->type}, {"contract_type", c.type}, {"fix", fix}});
     }
     if (v->name == c.name && v->location >= 0 && c.location >= 0 && v->location != c.location) {
-      error_at(d, fragment, *v,
-               "fragment output '" + v->name + "' is at location " + std::to_string(v->location) +
-                   " but the harness reads location " + std::to_string(c.location) + ": write " +
-                   fix);
+      error_at(d, fragment, *v, "output_location",
+               {{"name", v->name},
+                {"location", std::to_string(v->location)},
+                {"contract_location", std::to_string(c.location)},
+                {"fix", fix}});
     }
     if (v->name != c.name) {
-      const std::string how = v->location >= 0 ? "is at location " + std::to_string(v->location)
-                                               : "is the only output, so GL places it at location 0";
-      d.warning(fragment.path, place_of(fragment, *v).line,
-                "fragment output '" + v->name + "' " + how + ", which the harness reads as '" +
-                    c.name + "', so this works; the contract names it " + fix,
-                place_of(fragment, *v).column);
+      lang::Slots slots{{"name", v->name}, {"contract_name", c.name}, {"fix", fix}};
+      if (v->location >= 0) {
+        slots.emplace_back("@how", "interface.output_at_location");
+        slots.emplace_back("location", std::to_string(v->location));
+      } else {
+        slots.emplace_back("@how", "interface.output_only_one");
+      }
+      say_at(d, Severity::warning, fragment, *v, "output_read_as", std::move(slots));
     }
   }
 
@@ -285,15 +299,16 @@ Diagnostics check_outputs(const StageView& fragment, const ShaderInterface& cont
       const SourceIndex::Place p = fragment.index.find_identifier(legacy);
       line = p.line, column = p.column;
     }
-    std::string fix;
-    if (!contract.outputs.empty()) {
-      fix = ": write to '" + contract.outputs.front().name + "' instead, declared as `" +
-            declaration(contract.outputs.front(), "out") + "`";
+    lang::Slots slots{{"legacy", legacy}};
+    if (contract.outputs.empty()) {
+      slots.emplace_back("@fix", "interface.nothing");
+    } else {
+      slots.emplace_back("@fix", "interface.write_to_output_instead");
+      slots.emplace_back("output", contract.outputs.front().name);
+      slots.emplace_back("declaration", declaration(contract.outputs.front(), "out"));
     }
-    d.error(fragment.path, line,
-            std::string("the fragment shader writes ") + legacy +
-                ", which GLSL 3.30 core replaces by declared outputs" + fix,
-            column);
+    d.add(lang::message(Severity::error, fragment.path, line, "interface.legacy_output",
+                        std::move(slots), column));
   }
 
   std::vector<const DeclaredVariable*> extra;
@@ -303,39 +318,39 @@ Diagnostics check_outputs(const StageView& fragment, const ShaderInterface& cont
   for (std::size_t i = 0; i < contract.outputs.size(); ++i)
     if (feeds[i] == nullptr) missing.push_back(&contract.outputs[i]);
 
-  const std::string allowed =
-      contract.outputs.empty() ? std::string("the harness reads no outputs")
-                               : "the harness reads only " + list_names(contract.outputs, true);
+  // What the harness reads, as {allowed}.
+  const lang::Slots allowed =
+      contract.outputs.empty()
+          ? lang::Slots{{"@allowed", "interface.reads_no_outputs"}}
+          : lang::Slots{{"@allowed", "interface.reads_only"},
+                        {"outputs", list_names(contract.outputs, true)}};
+  auto with_allowed = [&](lang::Slots slots) {
+    slots.insert(slots.end(), allowed.begin(), allowed.end());
+    return slots;
+  };
+  auto no_output = [&](const InterfaceVariable& c) {
+    d.add(lang::message(Severity::error, fragment.path, 0, "interface.no_output",
+                        {{"name", c.name}, {"declaration", declaration(c, "out")}}));
+  };
   if (!missing.empty() && !legacy_output) {
     const InterfaceVariable& c = *missing.front();
     if (extra.empty()) {
-      d.error(fragment.path, 0,
-              "the fragment shader has no output '" + c.name + "': declare `" +
-                  declaration(c, "out") + "`");
+      no_output(c);
     } else {
       // Several outputs, none of them identifiable as the colour.
       std::string names;
       for (const DeclaredVariable* v : extra) names += (names.empty() ? "'" : ", '") + v->name + "'";
-      error_at(d, fragment, *extra.front(),
-               "none of the fragment outputs (" + names + ") is the one the harness reads; " +
-                   allowed + ": name the colour output '" + c.name +
-                   "' or give it its location, `" + declaration(c, "out") + "`");
+      error_at(d, fragment, *extra.front(), "no_output_is_the_colour",
+               with_allowed(
+                   {{"names", names}, {"name", c.name}, {"declaration", declaration(c, "out")}}));
     }
-    for (std::size_t i = 1; i < missing.size(); ++i) {
-      d.error(fragment.path, 0,
-              "the fragment shader has no output '" + missing[i]->name + "': declare `" +
-                  declaration(*missing[i], "out") + "`");
-    }
+    for (std::size_t i = 1; i < missing.size(); ++i) no_output(*missing[i]);
     return d;
   }
   // An output the harness does not read is legal GLSL (a bloom pass's second
   // target, say); its value is simply discarded.
   for (const DeclaredVariable* v : extra) {
-    const SourceIndex::Place p = place_of(fragment, *v);
-    d.warning(fragment.path, p.line,
-              "fragment output '" + v->name + "' is not read by the harness, so what it holds is "
-              "discarded; " + allowed,
-              p.column);
+    say_at(d, Severity::warning, fragment, *v, "output_not_read", with_allowed({{"name", v->name}}));
   }
   return d;
 }
@@ -387,7 +402,10 @@ std::string output_declaration(const DeclaredVariable& in) {
   return s + "out " + base + " " + in.name + array_part(in.type) + ";";
 }
 
-std::string missing_output_message(const StageView& vertex, const DeclaredVariable& in) {
+// Why nothing feeds the fragment input `in`, and what to write: the key of
+// its message in the [interface] section and the slots.
+std::pair<std::string, lang::Slots> missing_output_message(const StageView& vertex,
+                                                           const DeclaredVariable& in) {
   std::vector<InterfaceVariable> vertex_outputs;
   std::vector<std::string> vertex_blocks;
   for (const DeclaredVariable& v : vertex.facts.globals) {
@@ -400,40 +418,43 @@ std::string missing_output_message(const StageView& vertex, const DeclaredVariab
   }
   const std::string fix = quoted_code(output_declaration(in));
   if (!in.block.empty()) {
-    std::string msg = "fragment input block '" + in.block + "'";
-    if (in.name != in.block) msg += " (instance '" + in.name + "')";
-    msg += " is not written by the vertex shader";
+    lang::Slots slots{{"block", in.block}, {"fix", fix}, {"vertex_file", vertex.path}};
+    if (in.name != in.block) {
+      slots.emplace_back("@instance", "interface.block_instance");
+      slots.emplace_back("instance_name", in.name);
+    } else {
+      slots.emplace_back("@instance", "interface.nothing");
+    }
     std::string near = closest_name(in.block, vertex_blocks);
     if (near.empty() && vertex_blocks.size() == 1) near = vertex_blocks.front();
     if (!near.empty()) {
-      return msg + ", whose output block is named '" + near +
-             "': GLSL matches blocks by the block name (the instance names may differ), so "
-             "give both blocks the same name";
+      slots.emplace_back("near", near);
+      return {"block_named_otherwise", std::move(slots)};
     }
-    return msg + ": declare " + fix + " in " + vertex.path +
-           " and assign its members in main() (GLSL matches blocks by the block name, '" +
-           in.block + "'; the instance names may differ)";
+    return {"block_not_written", std::move(slots)};
   }
+  lang::Slots slots{{"name", in.name}, {"fix", fix}, {"vertex_file", vertex.path}};
+  // {also}: another way out, where there is one.
+  std::string also = "interface.nothing";
   if (in.location >= 0) {
-    std::string msg = "fragment input '" + in.name + "' is at location " +
-                      std::to_string(in.location) +
-                      ", where the vertex shader writes nothing: declare " + fix + " in " +
-                      vertex.path + " and assign it in main()";
+    slots.emplace_back("location", std::to_string(in.location));
     for (const InterfaceVariable& o : vertex_outputs) {
       if (o.name == in.name && o.location >= 0) {
-        msg += ", or give both declarations the same location: the vertex output '" + o.name +
-               "' is at location " + std::to_string(o.location);
+        also = "interface.or_same_location";
+        slots.emplace_back("other_location", std::to_string(o.location));
+        break;  // names are unique among a stage's outputs
       }
     }
-    return msg;
+    slots.emplace_back("@also", also);
+    return {"input_location_not_written", std::move(slots)};
   }
-  std::string msg = "fragment input '" + in.name + "' is not written by the vertex shader: declare " +
-                    fix + " in " + vertex.path + " and assign it in main()";
   const std::string near = closest_name(in.name, names_of(vertex_outputs));
   if (!near.empty()) {
-    msg += ", or read the vertex output '" + near + "' (the names must match)";
+    also = "interface.or_read_output";
+    slots.emplace_back("near", near);
   }
-  return msg;
+  slots.emplace_back("@also", also);
+  return {"input_not_written", std::move(slots)};
 }
 
 }  // namespace
@@ -445,28 +466,30 @@ Diagnostics check_varyings(const StageView& vertex, const StageView& fragment) {
     const DeclaredVariable* out = matching_output(vertex.facts, in);
     if (out == nullptr) {
       if (!is_read(fragment.facts, in)) continue;  // declared, never read: harmless
-      error_at(d, fragment, in, missing_output_message(vertex, in));
+      auto [key, slots] = missing_output_message(vertex, in);
+      error_at(d, fragment, in, key, std::move(slots));
       continue;
     }
     const SourceIndex::Place there = place_of(vertex, *out);
-    const std::string where = " (" + vertex.path + ":" + std::to_string(there.line) + ")";
+    const std::string where = vertex.path + ":" + std::to_string(there.line);
     // glslang's link compares the types of variables matched by name and the
     // members of blocks; one matched by location is compared here.
     if (in.block.empty() && in.name != out->name && in.type != out->type) {
-      error_at(d, fragment, in,
-               "fragment input '" + in.name + "' at location " + std::to_string(in.location) +
-                   " is a " + in.type + " but the vertex output at that location, '" +
-                   out->name + "'" + where + ", is a " + out->type +
-                   ": use the same type in both shaders");
+      error_at(d, fragment, in, "input_type_at_location",
+               {{"name", in.name},
+                {"location", std::to_string(in.location)},
+                {"type", in.type},
+                {"output", out->name},
+                {"where", where},
+                {"output_type", out->type}});
     }
     if (out->interpolation != in.interpolation) {
-      std::string fix = in.interpolation.empty() ? out->interpolation : in.interpolation;
-      error_at(d, fragment, in,
-               "fragment input '" + in.name + "' is " + qualifier_word(in) +
-                   " but the vertex output is " + qualifier_word(*out) + where +
-                   "; GLSL 3.30 requires the same interpolation qualifier in both shaders (an "
-                   "explicit `smooth` is not the same as none): write `" +
-                   fix + "` on both declarations or on neither");
+      lang::Slots slots{{"name", in.name},
+                        {"where", where},
+                        {"fix", in.interpolation.empty() ? out->interpolation : in.interpolation}};
+      add_qualifier(slots, "qualifier", in);
+      add_qualifier(slots, "output_qualifier", *out);
+      error_at(d, fragment, in, "interpolation_differs", std::move(slots));
     }
   }
   return d;
@@ -496,6 +519,11 @@ std::vector<std::string> quoted_identifiers(std::string_view m) {
     i = end;
   }
   return out;
+}
+
+// The catalogue key of a stage's name ("vertex shader").
+std::string stage_key(const StageView& stage) {
+  return stage.name.starts_with("vertex") ? "interface.vertex_shader" : "interface.fragment_shader";
 }
 
 const DeclaredVariable* find_any(const StageFacts& facts, std::string_view name) {
@@ -549,17 +577,20 @@ Diagnostics address_link_log(const std::vector<LogEntry>& log, const StageView& 
 
     if (here != nullptr && there != nullptr && other != nullptr) {
       const SourceIndex::Place p = place_of(*other, *there);
-      std::string note = "'" + there->name + "' is declared here, in the " +
-                         std::string(other->name) + ", as " + there->type;
-      if (there->type != here->type) {
-        note += ", but the " + std::string(home->name) + " declares it as " + here->type +
-                ": use the same type in both shaders";
+      const bool same_type = there->type == here->type;
+      lang::Slots slots{{"name", there->name},
+                        {"@stage", stage_key(*other)},
+                        {"type", there->type}};
+      if (!same_type) {
+        slots.emplace_back("@home_stage", stage_key(*home));
+        slots.emplace_back("home_type", here->type);
       }
-      d.note(other->path, p.line, note, p.column);
+      d.add(lang::message(Severity::note, other->path, p.line,
+                          same_type ? "interface.declared_there" : "interface.declared_there_as",
+                          std::move(slots), p.column));
     }
     if (m.find("Missing entry point") != std::string_view::npos) {
-      d.note(home->path, 0,
-             "every shader needs an entry point: define `void main() { ... }` in it");
+      d.add(lang::message(Severity::note, home->path, 0, "interface.entry_point"));
     }
   }
   return d;

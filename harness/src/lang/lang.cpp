@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -82,10 +83,25 @@ std::string Catalogue::operator()(std::string_view key, Args args) const {
   return (*this)(key, slots);
 }
 
-std::string Catalogue::operator()(std::string_view key, const Slots& args) const {
+std::string Catalogue::operator()(std::string_view key, const Slots& given) const {
+  // A slot named "@name" holds a key: its sentence, worded here with the
+  // other slots, fills {name}. One level deep, so no sentence loops.
+  const bool nested = std::any_of(given.begin(), given.end(),
+                                  [](const auto& slot) { return slot.first.starts_with('@'); });
+  Slots resolved;
+  if (nested) {
+    Slots plain;
+    for (const auto& slot : given)
+      if (!slot.first.starts_with('@')) plain.push_back(slot);
+    resolved = plain;
+    for (const auto& [slot, sentence_key] : given) {
+      if (slot.starts_with('@')) resolved.emplace_back(slot.substr(1), (*this)(sentence_key, plain));
+    }
+  }
+  const Slots& args = nested ? resolved : given;
   auto it = messages_.find(std::string(key));
   if (it == messages_.end()) {
-    if (fallback_) return (*fallback_)(key, args);
+    if (fallback_) return (*fallback_)(key, given);
     std::string missing(1, '[');
     missing.append(key).push_back(']');
     return missing;

@@ -9,6 +9,8 @@ namespace sg::spec_detail {
 
 namespace fs = std::filesystem;
 
+namespace {
+
 // "de" in "sheet.de.toml" for the stem "sheet"; "" for any other file.
 std::string language_of(const fs::path& candidate, const std::string& stem) {
   const std::string name = candidate.filename().string();
@@ -20,8 +22,6 @@ std::string language_of(const fs::path& candidate, const std::string& stem) {
       std::all_of(code.begin(), code.end(), [](char c) { return c >= 'a' && c <= 'z'; });
   return letters ? code : std::string();
 }
-
-namespace {
 
 void read_leaves(const toml::table& table, const std::string& prefix, const std::string& code,
                  const std::string& shown, TranslatableTexts& texts, Diagnostics& out) {
