@@ -77,6 +77,23 @@ TEST(Catalogues, AMessageIsWordedAgainInTheReportsLanguage) {
   EXPECT_EQ(in_language(compiler, "de").message, "'' :  syntax error");
 }
 
+// A slot named @name holds the key of a clause, worded in the same language
+// with the other slots: the interface check's "did you mean" and the list of
+// what the contract offers.
+TEST(Catalogues, AClauseSlotIsWordedInTheSameLanguage) {
+  const Slots slots{{"name", "uLight"},
+                    {"@allowed", "interface.sets_only"},
+                    {"uniforms", "uKd, uLightPos"},
+                    {"@advice", "interface.did_you_mean"},
+                    {"guess", "uLightPos"}};
+  EXPECT_EQ(catalogue("en")("interface.uniform_not_in_contract", slots),
+            "uniform 'uLight' is not part of the contract; the harness sets only uKd, uLightPos. "
+            "Did you mean 'uLightPos'?");
+  EXPECT_EQ(catalogue("de")("interface.uniform_not_in_contract", slots),
+            "das Uniform 'uLight' gehört nicht zum Vertrag; der Bewerter setzt nur uKd, uLightPos. "
+            "Meintest du 'uLightPos'?");
+}
+
 TEST(Catalogues, SlotsOfASentence) {
   EXPECT_EQ(slots_of("{a} of {b} and {a}"), (std::vector<std::string>{"a", "b", "a"}));
   EXPECT_TRUE(slots_of("none").empty());
