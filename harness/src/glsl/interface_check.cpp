@@ -126,6 +126,19 @@ bool names_a_tangent(std::string_view name) {
   return lower.find("tangent") != std::string::npos || lower.find("binormal") != std::string::npos;
 }
 
+// The slots of what the contract offers of one kind, as {allowed}: the
+// clause `only` listing them in {<list_slot>}, or `none` where there are none.
+void add_offered(lang::Slots& slots, const std::vector<InterfaceVariable>& offered,
+                 const std::string& none, const std::string& only, const std::string& list_slot,
+                 bool with_type_and_location) {
+  if (offered.empty()) {
+    slots.emplace_back("@allowed", "interface." + none);
+  } else {
+    slots.emplace_back("@allowed", "interface." + only);
+    slots.emplace_back(list_slot, list_names(offered, with_type_and_location));
+  }
+}
+
 // The slots of `v`'s interpolation qualifier as {<name>}: "`flat`", or
 // "declared without an interpolation qualifier".
 void add_qualifier(lang::Slots& slots, const std::string& name, const DeclaredVariable& v) {
@@ -141,14 +154,8 @@ void add_qualifier(lang::Slots& slots, const std::string& name, const DeclaredVa
 
 Diagnostics check_uniforms(const StageView& stage, const ShaderInterface& contract) {
   Diagnostics d;
-  // What the contract offers, as {allowed}.
-  const lang::Slots allowed =
-      contract.uniforms.empty()
-          ? lang::Slots{{"@allowed", "interface.sets_no_uniforms"}}
-          : lang::Slots{{"@allowed", "interface.sets_only"},
-                        {"uniforms", list_names(contract.uniforms, false)}};
   auto with_allowed = [&](lang::Slots slots) {
-    slots.insert(slots.end(), allowed.begin(), allowed.end());
+    add_offered(slots, contract.uniforms, "sets_no_uniforms", "sets_only", "uniforms", false);
     return slots;
   };
   for (const DeclaredVariable& v : stage.facts.globals) {
@@ -202,12 +209,8 @@ Diagnostics check_attributes(const StageView& vertex, const ShaderInterface& con
     }
     if (c == nullptr) {
       lang::Slots slots{{"name", v.name}};
-      if (contract.attributes.empty()) {
-        slots.emplace_back("@allowed", "interface.feeds_no_attributes");
-      } else {
-        slots.emplace_back("@allowed", "interface.feeds_only");
-        slots.emplace_back("attributes", list_names(contract.attributes, true));
-      }
+      add_offered(slots, contract.attributes, "feeds_no_attributes", "feeds_only", "attributes",
+                  true);
       // A vertex alone has no neighbours to take a tangent from.
       add_suggestion(slots, v.name, contract.attributes,
                      names_a_tangent(v.name) ? "no_tangent_per_vertex" : "remove_attribute");
@@ -318,14 +321,8 @@ Diagnostics check_outputs(const StageView& fragment, const ShaderInterface& cont
   for (std::size_t i = 0; i < contract.outputs.size(); ++i)
     if (feeds[i] == nullptr) missing.push_back(&contract.outputs[i]);
 
-  // What the harness reads, as {allowed}.
-  const lang::Slots allowed =
-      contract.outputs.empty()
-          ? lang::Slots{{"@allowed", "interface.reads_no_outputs"}}
-          : lang::Slots{{"@allowed", "interface.reads_only"},
-                        {"outputs", list_names(contract.outputs, true)}};
   auto with_allowed = [&](lang::Slots slots) {
-    slots.insert(slots.end(), allowed.begin(), allowed.end());
+    add_offered(slots, contract.outputs, "reads_no_outputs", "reads_only", "outputs", true);
     return slots;
   };
   auto no_output = [&](const InterfaceVariable& c) {
