@@ -47,6 +47,10 @@ using Translations = std::map<std::string, std::string>;
 // `english` in the language `code`: its translation where there is one.
 const std::string& in_language(const std::string& english, const Translations& translations,
                                std::string_view code);
+// The text to write for the language `code`: `english` itself for "en",
+// else its translation's entry.
+std::string& text_to_write(std::string& english, Translations& translations,
+                           std::string_view code);
 
 // Standard base64 (RFC 4648) with padding, for data: URLs.
 std::string base64(std::string_view bytes);

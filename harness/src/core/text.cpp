@@ -186,4 +186,9 @@ const std::string& in_language(const std::string& english, const Translations& t
   return it == translations.end() || it->second.empty() ? english : it->second;
 }
 
+std::string& text_to_write(std::string& english, Translations& translations,
+                           std::string_view code) {
+  return code == "en" ? english : translations[std::string(code)];
+}
+
 }  // namespace sg

@@ -270,13 +270,10 @@ MistakeMatch combined_match(const std::vector<const MistakeSpec*>& parts, const 
       hints += in_language(part.hint, part.hint_translations, code);
     }
     const std::string count = count_in(words, parts.size());
-    std::string title = words("diagnose.combined_title", {{"count", count}, {"titles", titles}});
-    std::string hint = words("diagnose.combined_hint", {{"count", count}, {"titles", titles}}) + hints;
-    if (code == "en") {
-      m.title = std::move(title), m.hint = std::move(hint);
-    } else {
-      m.title_translations[code] = std::move(title), m.hint_translations[code] = std::move(hint);
-    }
+    text_to_write(m.title, m.title_translations, code) =
+        words("diagnose.combined_title", {{"count", count}, {"titles", titles}});
+    text_to_write(m.hint, m.hint_translations, code) =
+        words("diagnose.combined_hint", {{"count", count}, {"titles", titles}}) + hints;
   });
   return m;
 }
@@ -451,12 +448,8 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
           seen_title = words("diagnose.title_with_gain", {{"title", title}, {"gain", number}});
           seen_hint = words("diagnose.hint_with_gain", {{"hint", hint}, {"gain", number}});
         }
-        if (code == "en") {
-          seen.title = std::move(seen_title), seen.hint = std::move(seen_hint);
-        } else {
-          seen.title_translations[code] = std::move(seen_title);
-          seen.hint_translations[code] = std::move(seen_hint);
-        }
+        text_to_write(seen.title, seen.title_translations, code) = std::move(seen_title);
+        text_to_write(seen.hint, seen.hint_translations, code) = std::move(seen_hint);
       });
       std::vector<const MistakeSpec*> parts = best->parts;
       parts.push_back(&seen);
@@ -547,8 +540,8 @@ void settle_equal_matches(std::vector<SceneResult>& scenes) {
         if (!others.empty()) others += words("diagnose.or_separator");
         others += in_language(other.title, other.title_translations, code);
       }
-      std::string& hint = code == "en" ? chosen.hint : chosen.hint_translations[code];
-      hint += words("diagnose.drawn_the_same", {{"others", others}});
+      text_to_write(chosen.hint, chosen.hint_translations, code) +=
+          words("diagnose.drawn_the_same", {{"others", others}});
     });
     scene.mistake = std::move(chosen);
   }

@@ -68,10 +68,10 @@ void conceal_hidden_scenes(CheckResult& result) {
       const std::string stand_in = "hidden-" + std::to_string(++n);
       names.emplace_back(scene.scene_id, stand_in);
       scene.scene_id = stand_in;
-      scene.description = lang::catalogue("en")("scene.hidden");
       scene.description_translations.clear();
       for (const std::string& code : lang::codes()) {
-        if (code != "en") scene.description_translations[code] = lang::catalogue(code)("scene.hidden");
+        text_to_write(scene.description, scene.description_translations, code) =
+            lang::catalogue(code)("scene.hidden");
       }
       scene.reference.reset();  // write_scene_images then leaves it out
     }
