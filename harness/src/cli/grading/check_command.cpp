@@ -24,8 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a scene id may hold (a TOML bare key): an id at the end of a
+// sentence, before its full stop, is still a whole id.
 bool id_character(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
 }
 
 // `text` with each of `names` (a hidden scene's id) replaced by its
