@@ -368,12 +368,14 @@ namespace {
 // "11", "0.1", "132": two significant digits, whole numbers from 100 on.
 std::string two_digits(double v) { return fixed(v >= 100 ? "%.0f" : "%.2g", v); }
 
-// "hidden scene torus-seed3-1 vs softpipe", "scene sphere-lowpoly".
+// "a hidden scene vs softpipe", "scene sphere-lowpoly". The comment goes into
+// the public sheet, which the students' kit holds: a hidden scene stays
+// unnamed there (the calibration report names it).
 std::string where(const TaskCalibration& t, const CalibrationScore& s) {
   const bool hidden = std::any_of(t.scenes.begin(), t.scenes.end(), [&](const auto& row) {
     return row.scene == s.scene && row.hidden;
   });
-  return std::string(hidden ? "hidden scene " : "scene ") + s.scene +
+  return (hidden ? std::string("a hidden scene") : "scene " + s.scene) +
          (s.reference == "same renderer" ? "" : " vs " + s.reference);
 }
 

@@ -192,9 +192,9 @@ TEST(CalibrationComment, NamesBothEndsAndTheRule) {
   t.worst_alternative = scored("per-vertex", "torus-seed3-1", 0.00011, 0.001, "softpipe");
   t.mistakes[0].strongest = scored("flat", "sphere", 0.0031, 0.02);
   EXPECT_EQ(calibration_comment(t),
-            "Calibrated: worst alternative per-vertex at 11% of the defaults (hidden scene "
-            "torus-seed3-1 vs softpipe); weakest mistake flat at 3.1 times the defaults (scene "
-            "sphere); the rule gives 0.58.");
+            "Calibrated: worst alternative per-vertex at 11% of the defaults (a hidden scene "
+            "vs softpipe); weakest mistake flat at 3.1 times the defaults (scene sphere); the "
+            "rule gives 0.58.");
 }
 
 TEST(CalibrationComment, ExactAlternativesAndTheLimits) {
