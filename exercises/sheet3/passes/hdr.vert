@@ -1,0 +1,19 @@
+#version 330 core
+// The tone-mapping task's scene pass: the mesh lit in linear light.
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+
+uniform mat4 uModel;
+uniform mat4 uView;
+uniform mat4 uProjection;
+uniform mat3 uNormalMatrix;
+
+out vec3 vWorld;
+out vec3 vNormal;
+
+void main() {
+    vec4 world = uModel * vec4(aPosition, 1.0);
+    vWorld = world.xyz;
+    vNormal = uNormalMatrix * aNormal;
+    gl_Position = uProjection * uView * world;
+}

@@ -1,0 +1,27 @@
+#version 330 core
+// Sheet 3, task "envmap" -- known mistake "incident-reversed": I = normalize(uCameraPos - P) points from the surface to the eye, not from the eye to the surface.
+in vec3 vWorld;
+in vec3 vNormal;
+
+uniform vec3 uCameraPos;
+uniform float uIor;
+uniform samplerCube uEnvironment;
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    vec3 N = normalize(vNormal);
+    // The view vector of local lighting, used where reflect and refract need
+    // the incident direction: reflect now gives -R, and dot(-I, N) < 0 makes
+    // the Fresnel term 1 everywhere.
+    vec3 I = normalize(uCameraPos - vWorld);
+    vec3 R = reflect(I, N);
+    vec3 T = refract(I, N, 1.0 / uIor);
+    float f0 = (uIor - 1.0) / (uIor + 1.0);
+    f0 *= f0;
+    float cosTheta = max(dot(-I, N), 0.0);
+    float F = f0 + (1.0 - f0) * pow(1.0 - cosTheta, 5.0);
+    vec3 reflected = texture(uEnvironment, R).rgb;
+    vec3 refracted = texture(uEnvironment, T).rgb;
+    fragColor = vec4(mix(refracted, reflected, F), 1.0);
+}
