@@ -32,7 +32,7 @@ bool both_backends(std::string& why) {
   return true;
 }
 
-const char* const kSheets[] = {"sheet1", "sheet2"};
+const char* const kSheets[] = {"sheet1", "sheet2", "sheet3"};
 
 // "sheet/task" for every task of every sheet.
 std::vector<std::string> task_ids() {

@@ -130,6 +130,34 @@ TEST(KitCommand, OfSheet2ChecksSheet2ByDefault) {
   EXPECT_NE(r.output.find("the second moment M itself"), std::string::npos) << r.output;
 }
 
+// Sheet 3's kit carries the passes' shaders and the assets they draw, and
+// grades a submission with them.
+TEST(KitCommand, OfSheet3ChecksSheet3WithItsPasses) {
+  TempDir dir;
+  const fs::path kit = dir.path() / "kit";
+  CommandResult made = run_shadergrade("kit --sheet exercises/sheet3 --out '" + kit.string() + "'");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  for (const char* pass : {"depth.vert", "depth.frag", "sky.vert", "sky.frag", "hdr.vert",
+                           "hdr.frag"}) {
+    EXPECT_TRUE(fs::exists(kit / "exercises/sheet3/passes" / pass)) << pass;
+  }
+  EXPECT_TRUE(fs::exists(kit / "exercises/sheet3/assets/courtyard.obj"));
+  EXPECT_TRUE(fs::exists(kit / "reference/sheet3/images/mistakes/tonemap/not-encoded/bright-sphere.png"));
+
+  const fs::path reference = source_dir() / "reference/sheet3";
+  copy_shaders({reference, reference / "mistakes/tonemap/not-encoded"}, kit / "student/sheet3");
+  CommandResult r =
+      run_command("cd '" + kit.string() + "' && '" + SHADERGRADE_BINARY +
+                  "' check --images none --out '" + (dir.path() / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("Sheet 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("shadowmap   PASS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("envmap      PASS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("microfacet  PASS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tonemap     FAIL"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the curve's linear result is written as it is"), std::string::npos) << r.output;
+}
+
 TEST(KitCommand, RefusesAGradingFileAndAFolderInUse) {
   TempDir dir;
   CommandResult grading = run_shadergrade("kit --sheet grading/sheet1.toml --out '" +
