@@ -38,6 +38,10 @@ struct CalibrationScore {
 struct MistakeOutcome {
   std::string id;
   std::optional<CalibrationScore> strongest;  // its public scene with the largest usage
+  // Of the public scenes that catch it, the one nearest to passing: the
+  // scene a tutor cannot drop without weakening the catch most.
+  std::optional<CalibrationScore> least_caught;
+  int public_scenes = 0, caught_on = 0;  // public scenes scored, and those that fail it
   bool caught() const { return strongest && !strongest->passed; }
   std::string diagnosed_on;                // a scene where the diagnosis named this mistake
   std::vector<std::string> confused_with;  // other mistakes the diagnosis named for it

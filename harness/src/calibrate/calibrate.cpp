@@ -98,6 +98,7 @@ void score_mistake(Grader& grader, const TaskSpec& task, const MistakeSpec& mist
     const Comparison c = compare_images(*reference->image, *image, task.tolerance, flip);
     const CalibrationScore s = score(c, task.tolerance, mistake.id, scene->id, "same renderer");
     keep_max(outcome.strongest, s);
+    ++outcome.public_scenes;
     SceneCalibration& row = *std::find_if(out.scenes.begin(), out.scenes.end(),
                                           [&](const auto& r) { return r.scene == scene->id; });
     if (s.passed) {
@@ -105,6 +106,8 @@ void score_mistake(Grader& grader, const TaskSpec& task, const MistakeSpec& mist
       continue;
     }
     keep_min(row.closest_caught_mistake, s);
+    keep_min(outcome.least_caught, s);
+    ++outcome.caught_on;
     const auto match = grader.diagnose(task, *scene, *image, c);
     if (match && match->id == mistake.id) {
       if (outcome.diagnosed_on.empty()) outcome.diagnosed_on = scene->id;
@@ -257,7 +260,7 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
           << "\n";
     }
     out << "  " << pad("known mistake", 24) << pad("most visible on: usage, share, mean", 46)
-        << "named by the diagnosis on\n";
+        << pad("least visible where caught", 38) << "named by the diagnosis on\n";
     for (const auto& m : t.mistakes) {
       std::string strongest = "-";
       if (m.strongest) {
@@ -265,7 +268,12 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
                     fixed("%.3f%%", m.strongest->share * 100) + ", " +
                     fixed("%.4f", m.strongest->mean);
       }
-      out << "  " << pad(m.id, 24) << pad(strongest, 46)
+      std::string least = "-";
+      if (m.least_caught) {
+        least = m.least_caught->scene + ": " + fixed("%.2f", m.least_caught->usage) + " (" +
+                std::to_string(m.caught_on) + " of " + std::to_string(m.public_scenes) + ")";
+      }
+      out << "  " << pad(m.id, 24) << pad(strongest, 46) << pad(least, 38)
           << (m.diagnosed_on.empty() ? std::string("NEVER") : m.diagnosed_on) << "\n";
     }
     const MistakeOutcome* weakest = t.weakest_mistake();

@@ -186,6 +186,22 @@ TEST(CheckWritable, SaysWhatStopsIt) {
   EXPECT_TRUE(check_writable({}).has_errors());
 }
 
+// Each mistake's row says, besides where it shows most, the public scene
+// that catches it most narrowly and on how many of them it fails.
+TEST(CalibrationReport, NamesTheSceneThatCatchesAMistakeMostNarrowly) {
+  TaskCalibration t = task(0, 0);
+  t.scenes.push_back({"torus", false, std::nullopt, std::nullopt, 1});
+  t.scenes.push_back({"plane", false, std::nullopt, std::nullopt, 0});
+  MistakeOutcome& m = t.mistakes[0];
+  m.strongest = scored("flat", "sphere", 0.02, 0.1);
+  m.least_caught = scored("flat", "plane", 0.0012, 0.01);
+  m.public_scenes = 3;
+  m.caught_on = 2;
+  const std::string report = calibration_report({t});
+  EXPECT_NE(report.find("least visible where caught"), std::string::npos) << report;
+  EXPECT_NE(report.find("plane: 1.20 (2 of 3)"), std::string::npos) << report;
+}
+
 TEST(CalibrationComment, NamesBothEndsAndTheRule) {
   TaskCalibration t = task(0, 0);
   t.scenes.push_back({"torus-seed3-1", true, std::nullopt, std::nullopt, 0});
