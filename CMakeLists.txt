@@ -60,6 +60,29 @@ else()
   set(SHADERGRADE_HAVE_OSMESA OFF)
   message(STATUS "OSMesa not used: shadergrade renders with EGL only")
 endif()
+# Neither is linked: the renderer opens them when it makes its first context
+# (harness/include/shadergrade/shared_library.hpp), so that a command that does not
+# render loads no GL and no LLVM. It opens them by soname, read here from
+# the library pkg-config would link.
+function(shadergrade_soname prefix out)
+  list(GET ${prefix}_LINK_LIBRARIES 0 library)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${library} OUTPUT_VARIABLE dump ERROR_QUIET)
+  string(REGEX MATCH "SONAME +([^ \n]+)" found "${dump}")
+  if(found)
+    set(soname ${CMAKE_MATCH_1})
+  else()
+    # libEGL.so -> libEGL.so.1.1.0 -> libEGL.so.1, the usual soname.
+    get_filename_component(real ${library} REALPATH)
+    get_filename_component(soname ${real} NAME)
+    string(REGEX REPLACE "(\\.so\\.[0-9]+).*$" "\\1" soname "${soname}")
+  endif()
+  message(STATUS "${prefix} is opened at run time as ${soname}")
+  set(${out} ${soname} PARENT_SCOPE)
+endfunction()
+shadergrade_soname(EGL SHADERGRADE_EGL_SONAME)
+if(SHADERGRADE_HAVE_OSMESA)
+  shadergrade_soname(OSMESA SHADERGRADE_OSMESA_SONAME)
+endif()
 # OpenImageIO's CMake config in Debian 12 names OpenCV's include folder, so
 # find_package(OpenImageIO) fails without OpenCV; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -160,6 +183,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Loaded by libEGL and OSMesa at run time, so no linked library names them.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+# So are libEGL and libOSMesa themselves (opened by the renderer).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libegl-mesa0, libgl1-mesa-dri")
+if(SHADERGRADE_HAVE_OSMESA)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libosmesa6")
+endif()
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -36,7 +36,7 @@ function(sg_module name)
   endif()
 endfunction()
 
-sg_module(core DEPS PkgConfig::XXHASH)
+sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 sg_module(protocol DEPS nlohmann_json::nlohmann_json)
 sg_module(submissions DEPS sg_core PkgConfig::ARCHIVE)
 
@@ -68,10 +68,15 @@ add_custom_command(OUTPUT ${SG_CATALOGUE_SOURCE}
 sg_module(lang DEPS sg_core tomlplusplus::tomlplusplus)
 target_sources(sg_lang PRIVATE ${SG_CATALOGUE_SOURCE})
 sg_module(glsl DEPS sg_core sg_lang glslang::glslang glslang::glslang-default-resource-limits)
-sg_module(render DEPS sg_image sg_mesh sg_glsl PkgConfig::EGL)
+# The GL libraries' headers only: the render module opens them at run time
+# (see the top-level CMakeLists.txt).
+sg_module(render DEPS sg_image sg_mesh sg_glsl)
+target_include_directories(sg_render PRIVATE ${EGL_INCLUDE_DIRS})
+target_compile_definitions(sg_render PRIVATE SHADERGRADE_EGL_SONAME="${SHADERGRADE_EGL_SONAME}")
 if(SHADERGRADE_HAVE_OSMESA)
-  target_link_libraries(sg_render PUBLIC PkgConfig::OSMESA)
-  target_compile_definitions(sg_render PRIVATE SHADERGRADE_HAVE_OSMESA)
+  target_include_directories(sg_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_definitions(sg_render PRIVATE SHADERGRADE_HAVE_OSMESA
+                             SHADERGRADE_OSMESA_SONAME="${SHADERGRADE_OSMESA_SONAME}")
 endif()
 sg_module(texture DEPS sg_image Threads::Threads)
 # OpenCV likewise, loaded by sg_stereo only when a command asks for stereo.
@@ -109,7 +114,11 @@ target_link_libraries(shadergrade_lib INTERFACE sg_report sg_calibrate sg_scaffo
 file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(shadergrade ${cli_sources})
 target_include_directories(shadergrade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(shadergrade PRIVATE shadergrade_lib CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
+# GLFW's header only: the viewer opens the library with its first window
+# (viewer/glfw_library.hpp).
+target_link_libraries(shadergrade PRIVATE shadergrade_lib CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(shadergrade PRIVATE $<TARGET_PROPERTY:glfw,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(shadergrade PRIVATE SHADERGRADE_GLFW_SONAME="$<TARGET_SONAME_FILE_NAME:glfw>")
 target_compile_options(shadergrade PRIVATE ${SHADERGRADE_WARNINGS})
 target_compile_definitions(shadergrade PRIVATE SHADERGRADE_VERSION="${PROJECT_VERSION}")
 set_target_properties(shadergrade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

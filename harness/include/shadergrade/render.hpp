@@ -188,4 +188,9 @@ std::unique_ptr<Backend> make_fake_backend(std::shared_ptr<FakeBackendCounts> co
 Result<std::unique_ptr<Backend>> create_osmesa_backend(const BackendOptions& options = {});
 Result<std::unique_ptr<Backend>> create_egl_backend(const BackendOptions& options = {});
 
+// Releases the headless EGL context current on this thread, if any: glvnd
+// binds a window's GLX context (the viewer's) only while no EGL context is
+// current. Does nothing, and loads no EGL, when no EGL context was made.
+void release_egl_context();
+
 }  // namespace sg

@@ -22,10 +22,51 @@
 #include <vector>
 
 #include "render/gl_context.hpp"
+#include "shadergrade/shared_library.hpp"
 
 namespace sg::render {
 
 namespace {
+
+// The functions of libEGL this backend calls, taken once, when the first
+// EGL context is made (shadergrade/shared_library.hpp): named as EGL names
+// them without the prefix, so that egl().MakeCurrent(...) reads as
+// eglMakeCurrent(...).
+struct EglApi {
+  decltype(&eglQueryString) QueryString = nullptr;
+  decltype(&eglGetProcAddress) GetProcAddress = nullptr;
+  decltype(&eglInitialize) Initialize = nullptr;
+  decltype(&eglGetError) GetError = nullptr;
+  decltype(&eglGetCurrentContext) GetCurrentContext = nullptr;
+  decltype(&eglGetCurrentDisplay) GetCurrentDisplay = nullptr;
+  decltype(&eglMakeCurrent) MakeCurrent = nullptr;
+  decltype(&eglDestroyContext) DestroyContext = nullptr;
+  decltype(&eglBindAPI) BindAPI = nullptr;
+  decltype(&eglChooseConfig) ChooseConfig = nullptr;
+  decltype(&eglCreateContext) CreateContext = nullptr;
+  std::string error;  // why the library is unusable; empty when it is
+};
+
+const EglApi& egl() {
+  static const EglApi api = [] {
+    EglApi a;
+    SharedLibrary library(SHADERGRADE_EGL_SONAME);
+    a.QueryString = library.function<decltype(a.QueryString)>("eglQueryString");
+    a.GetProcAddress = library.function<decltype(a.GetProcAddress)>("eglGetProcAddress");
+    a.Initialize = library.function<decltype(a.Initialize)>("eglInitialize");
+    a.GetError = library.function<decltype(a.GetError)>("eglGetError");
+    a.GetCurrentContext = library.function<decltype(a.GetCurrentContext)>("eglGetCurrentContext");
+    a.GetCurrentDisplay = library.function<decltype(a.GetCurrentDisplay)>("eglGetCurrentDisplay");
+    a.MakeCurrent = library.function<decltype(a.MakeCurrent)>("eglMakeCurrent");
+    a.DestroyContext = library.function<decltype(a.DestroyContext)>("eglDestroyContext");
+    a.BindAPI = library.function<decltype(a.BindAPI)>("eglBindAPI");
+    a.ChooseConfig = library.function<decltype(a.ChooseConfig)>("eglChooseConfig");
+    a.CreateContext = library.function<decltype(a.CreateContext)>("eglCreateContext");
+    a.error = library.error();
+    return a;
+  }();
+  return api;
+}
 
 bool has_extension(const char* extensions, const char* name) {
   if (extensions == nullptr) return false;
@@ -75,9 +116,9 @@ struct Display {
 // is asked for, else the first device.
 EGLDisplay device_display(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, bool software) {
   auto query_devices =
-      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl().GetProcAddress("eglQueryDevicesEXT"));
   auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-      eglGetProcAddress("eglQueryDeviceStringEXT"));
+      egl().GetProcAddress("eglQueryDeviceStringEXT"));
   if (query_devices == nullptr) return EGL_NO_DISPLAY;
   EGLint count = 0;
   if (!query_devices(0, nullptr, &count) || count < 1) return EGL_NO_DISPLAY;
@@ -100,9 +141,9 @@ EGLDisplay device_display(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, bool soft
 const Display& initialised_display(bool software) {
   static const Display display = [software] {
     Display d;
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        egl().GetProcAddress("eglGetPlatformDisplayEXT"));
     if (client == nullptr || get_display == nullptr) {
       d.error = "the EGL library offers no platform displays (EGL_EXT_platform_base)";
       return d;
@@ -122,9 +163,9 @@ const Display& initialised_display(bool software) {
       return d;
     }
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(d.display, &major, &minor)) {
+    if (!egl().Initialize(d.display, &major, &minor)) {
       d.error =
-          "eglInitialize failed on the " + d.platform + " (" + egl_error_name(eglGetError()) + ")";
+          "eglInitialize failed on the " + d.platform + " (" + egl_error_name(egl().GetError()) + ")";
       d.display = EGL_NO_DISPLAY;
     }
     return d;
@@ -138,32 +179,32 @@ class EglContext final : public GlContext {
       : display_(display), context_(context), platform_(std::move(platform)) {}
   ~EglContext() override {
     forget_current();
-    if (eglGetCurrentContext() == context_) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (egl().GetCurrentContext() == context_) {
+      egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
-    eglDestroyContext(display_, context_);
+    egl().DestroyContext(display_, context_);
   }
 
   gl::ProcAddress get_proc_address(const char* name) const override {
-    return eglGetProcAddress(name);
+    return egl().GetProcAddress(name);
   }
   std::string api() const override { return "egl"; }
   std::string description() const override {
-    const char* version = eglQueryString(display_, EGL_VERSION);
-    const char* vendor = eglQueryString(display_, EGL_VENDOR);
+    const char* version = egl().QueryString(display_, EGL_VERSION);
+    const char* vendor = egl().QueryString(display_, EGL_VENDOR);
     return "EGL " + std::string(version ? version : "?") + " (" + (vendor ? vendor : "?") + "), " +
            platform_;
   }
 
  protected:
   bool bind(bool switching) override {
-    if (eglGetCurrentContext() == context_) {
+    if (egl().GetCurrentContext() == context_) {
       if (!switching) return true;
       // EGL still believes it current while OSMesa (or GLX) took Mesa's
       // current context over; binding again would be skipped, so release first.
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
-    return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
+    return egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
   }
 
  private:
@@ -171,6 +212,10 @@ class EglContext final : public GlContext {
   EGLContext context_;
   std::string platform_;
 };
+
+// Whether this process made an EGL context; until then none can be current
+// and libEGL need not be loaded to say so.
+bool egl_context_made = false;
 
 }  // namespace
 
@@ -189,19 +234,20 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& requ
     setenv("GALLIUM_DRIVER", request.gallium_driver.c_str(), 1);
     setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
   }
+  if (!egl().error.empty()) return single_error({}, 0, "EGL is not usable: " + egl().error);
   const Display& display = initialised_display(!driver.empty());
   if (display.display == EGL_NO_DISPLAY) return single_error({}, 0, display.error);
 
   const std::string wanted = "OpenGL " + std::to_string(request.gl_major) + "." +
                              std::to_string(request.gl_minor) + " core profile context";
-  const char* extensions = eglQueryString(display.display, EGL_EXTENSIONS);
+  const char* extensions = egl().QueryString(display.display, EGL_EXTENSIONS);
   if (!has_extension(extensions, "EGL_KHR_surfaceless_context")) {
     return single_error({}, 0,
                         "EGL on the " + display.platform +
                             " cannot make a context current without a surface "
                             "(EGL_KHR_surfaceless_context)");
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) {
+  if (!egl().BindAPI(EGL_OPENGL_API)) {
     return single_error({}, 0, "EGL on the " + display.platform + " offers no desktop OpenGL");
   }
   // No surface is ever made, so any config that renders OpenGL does; with
@@ -210,7 +256,7 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& requ
   if (!has_extension(extensions, "EGL_KHR_no_config_context")) {
     const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLint count = 0;
-    if (!eglChooseConfig(display.display, config_attributes, &config, 1, &count) || count < 1) {
+    if (!egl().ChooseConfig(display.display, config_attributes, &config, 1, &count) || count < 1) {
       return single_error({}, 0, "EGL on the " + display.platform + " has no OpenGL config");
     }
   }
@@ -221,21 +267,34 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& requ
                                EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                EGL_NONE};
-  EGLContext context = eglCreateContext(display.display, config, EGL_NO_CONTEXT, attributes);
+  EGLContext context = egl().CreateContext(display.display, config, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
     return single_error({}, 0,
                         "EGL could not create an " + wanted + " on the " + display.platform + " (" +
-                            egl_error_name(eglGetError()) +
+                            egl_error_name(egl().GetError()) +
                             "; softpipe offers at most 3.3, llvmpipe 4.5)");
   }
+  egl_context_made = true;
   std::unique_ptr<GlContext> result =
       std::make_unique<EglContext>(display.display, context, display.platform);
   if (!result->make_current()) {
     return single_error(
         {}, 0,
-        "eglMakeCurrent failed for a new " + wanted + " (" + egl_error_name(eglGetError()) + ")");
+        "eglMakeCurrent failed for a new " + wanted + " (" + egl_error_name(egl().GetError()) + ")");
   }
   return result;
 }
 
 }  // namespace sg::render
+
+namespace sg {
+
+void release_egl_context() {
+  if (!render::egl_context_made) return;
+  const auto& api = render::egl();
+  if (api.GetCurrentContext() != EGL_NO_CONTEXT) {
+    api.MakeCurrent(api.GetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+}
+
+}  // namespace sg

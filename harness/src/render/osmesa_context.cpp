@@ -1,6 +1,7 @@
 // The OSMesa context: Mesa's off-screen API (removed from Mesa in 25.1).
 // Built only where CMake found libOSMesa; elsewhere creating one is an error
-// that names the EGL backend instead.
+// that names the EGL backend instead. The library is opened with the first
+// context (shadergrade/shared_library.hpp), not linked.
 
 #include <cstdlib>
 #include <vector>
@@ -9,6 +10,8 @@
 
 #ifdef SHADERGRADE_HAVE_OSMESA
 #include <GL/osmesa.h>
+
+#include "shadergrade/shared_library.hpp"
 #endif
 
 namespace sg::render {
@@ -21,17 +24,44 @@ namespace {
 
 constexpr int kDummySize = 16;
 
+// The five functions of libOSMesa this backend calls, taken once.
+struct OsmesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaGetCurrentContext) get_current_context = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+  std::string error;  // why the library is unusable; empty when it is
+};
+
+const OsmesaApi& osmesa() {
+  static const OsmesaApi api = [] {
+    OsmesaApi a;
+    SharedLibrary library(SHADERGRADE_OSMESA_SONAME);
+    a.create_context_attribs =
+        library.function<decltype(a.create_context_attribs)>("OSMesaCreateContextAttribs");
+    a.destroy_context = library.function<decltype(a.destroy_context)>("OSMesaDestroyContext");
+    a.make_current = library.function<decltype(a.make_current)>("OSMesaMakeCurrent");
+    a.get_current_context =
+        library.function<decltype(a.get_current_context)>("OSMesaGetCurrentContext");
+    a.get_proc_address = library.function<decltype(a.get_proc_address)>("OSMesaGetProcAddress");
+    a.error = library.error();
+    return a;
+  }();
+  return api;
+}
+
 class OsmesaContext final : public GlContext {
  public:
   explicit OsmesaContext(OSMesaContext context)
       : context_(context), dummy_buffer_(static_cast<std::size_t>(kDummySize) * kDummySize * 4) {}
   ~OsmesaContext() override {
     forget_current();
-    OSMesaDestroyContext(context_);
+    osmesa().destroy_context(context_);
   }
 
   gl::ProcAddress get_proc_address(const char* name) const override {
-    return OSMesaGetProcAddress(name);  // OSMESAproc is void (*)() too
+    return osmesa().get_proc_address(name);  // OSMESAproc is void (*)() too
   }
   std::string api() const override { return "osmesa"; }
   std::string description() const override {
@@ -43,8 +73,8 @@ class OsmesaContext final : public GlContext {
   bool bind(bool switching) override {
     // OSMesaGetCurrentContext reads Mesa's current context, which a GLX or
     // EGL context in the same process replaces.
-    if (!switching && OSMesaGetCurrentContext() == context_) return true;
-    return OSMesaMakeCurrent(context_, dummy_buffer_.data(), GL_UNSIGNED_BYTE, kDummySize,
+    if (!switching && osmesa().get_current_context() == context_) return true;
+    return osmesa().make_current(context_, dummy_buffer_.data(), GL_UNSIGNED_BYTE, kDummySize,
                              kDummySize) == GL_TRUE;
   }
 
@@ -71,6 +101,9 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextRequest& r
                             (request.gallium_driver.empty() ? " (from GALLIUM_DRIVER)" : "") +
                             ": OSMesa offers llvmpipe and softpipe");
   }
+  if (!osmesa().error.empty()) {
+    return single_error({}, 0, "OSMesa is not usable: " + osmesa().error + "; use --backend egl");
+  }
   if (!request.gallium_driver.empty()) {
     // Must happen before Mesa creates its screen, i.e. before the first context.
     setenv("GALLIUM_DRIVER", request.gallium_driver.c_str(), 1);
@@ -95,7 +128,7 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextRequest& r
   const std::string driver_text = request.gallium_driver.empty()
                                       ? std::string("Mesa's default driver")
                                       : "GALLIUM_DRIVER=" + request.gallium_driver;
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  OSMesaContext context = osmesa().create_context_attribs(attributes, nullptr);
   if (context == nullptr) {
     return single_error({}, 0,
                         "OSMesa could not create an " + wanted + " with " + driver_text +

@@ -8,8 +8,7 @@
 // Shift (or the right button) it moves the light.
 #include "viewer/map_view.hpp"
 
-#include <EGL/egl.h>
-#include <GLFW/glfw3.h>
+#include "viewer/glfw_library.hpp"
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -62,30 +61,30 @@ class MapViewer {
     // The renderer's context is made after the window's, as `view TASK`
     // does: with the EGL context first, Mesa 26's glvnd refuses to bind the
     // window's GLX context (BadAccess).
-    glfwMakeContextCurrent(nullptr);
+    glfw().MakeContextCurrent(nullptr);
     auto backend = create_backend(backend_options_);
     print_diagnostics(backend.diagnostics());
     if (!backend) {
-      glfwTerminate();
+      glfw().Terminate();
       return kExitSetup;
     }
     backend_ = std::move(*backend);
     auto preview = MapPreview::create(*backend_);
     print_diagnostics(preview.diagnostics());
     if (!preview) {
-      glfwTerminate();
+      glfw().Terminate();
       return kExitSetup;
     }
     preview_.emplace(std::move(*preview));
-    glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-      if (action == GLFW_PRESS) static_cast<MapViewer*>(glfwGetWindowUserPointer(w))->key(key);
+    glfw().SetWindowUserPointer(window_, this);
+    glfw().SetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+      if (action == GLFW_PRESS) static_cast<MapViewer*>(glfw().GetWindowUserPointer(w))->key(key);
     });
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
-      static_cast<MapViewer*>(glfwGetWindowUserPointer(w))->on_button(button, action, mods);
+    glfw().SetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+      static_cast<MapViewer*>(glfw().GetWindowUserPointer(w))->on_button(button, action, mods);
     });
-    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
-      static_cast<MapViewer*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
+    glfw().SetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      static_cast<MapViewer*>(glfw().GetWindowUserPointer(w))->on_cursor(x, y);
     });
     std::cout << "view: " << options_.normal_map
               << (options_.displacement.empty() ? "" : " displaced by " + options_.displacement)
@@ -93,8 +92,8 @@ class MapViewer {
                  "drag to orbit, Shift-drag (or right-drag) moves the light.\n"
               << std::flush;
     render();
-    while (!glfwWindowShouldClose(window_)) {
-      glfwWaitEventsTimeout(0.25);  // also the pace of the file watch
+    while (!glfw().WindowShouldClose(window_)) {
+      glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
       drag();
       if (maps_changed()) {
         std::cout << "view: reloading " << options_.normal_map << "\n" << std::flush;
@@ -102,8 +101,8 @@ class MapViewer {
       }
       if (dirty_) show();
     }
-    glfwDestroyWindow(window_);
-    glfwTerminate();
+    glfw().DestroyWindow(window_);
+    glfw().Terminate();
     return kExitPass;
   }
 
@@ -160,7 +159,7 @@ class MapViewer {
         break;
       case GLFW_KEY_ESCAPE:
       case GLFW_KEY_Q:
-        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        glfw().SetWindowShouldClose(window_, GLFW_TRUE);
         break;
       default:
         return;
@@ -179,7 +178,7 @@ class MapViewer {
     if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
     dragging_ = action == GLFW_PRESS;
     drag_light_ = (mods & GLFW_MOD_SHIFT) != 0 || button == GLFW_MOUSE_BUTTON_RIGHT;
-    glfwGetCursorPos(window_, &last_x_, &last_y_);
+    glfw().GetCursorPos(window_, &last_x_, &last_y_);
   }
 
   void on_cursor(double x, double y) {
@@ -205,7 +204,7 @@ class MapViewer {
   }
 
   void render() {
-    glfwMakeContextCurrent(nullptr);  // see view_command.cpp: EGL binds only without GLX
+    glfw().MakeContextCurrent(nullptr);  // see view_command.cpp: EGL binds only without GLX
     if (!mesh_) mesh_ = preview_mesh(model_);
     auto drawn = preview_->draw(*mesh_, normals_,
                                options_.displacement.empty() ? nullptr : &displacement_, view_);
@@ -219,17 +218,15 @@ class MapViewer {
 
   void show() {
     dirty_ = false;
-    if (eglGetCurrentContext() != EGL_NO_CONTEXT) {
-      eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    }
-    glfwMakeContextCurrent(nullptr);
-    glfwMakeContextCurrent(window_);
-    glfwSetWindowTitle(window_, title_.c_str());
+    release_egl_context();
+    glfw().MakeContextCurrent(nullptr);
+    glfw().MakeContextCurrent(window_);
+    glfw().SetWindowTitle(window_, title_.c_str());
     int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
+    glfw().GetFramebufferSize(window_, &width, &height);
     window_image_.present(image_, width, height);
     if (pending_screenshot_) save_screenshot(width, height);
-    glfwSwapBuffers(window_);
+    glfw().SwapBuffers(window_);
   }
 
   void save_screenshot(int width, int height) {

@@ -10,8 +10,7 @@
 // Keys: 1 yours, 2 reference, 3 heat map, 4 split (yours | reference),
 // Tab the next view, R reload, P save what the window shows, Esc or Q quit.
 // Dragging orbits the camera; with Shift it moves the light; Home resets.
-#include <EGL/egl.h>
-#include <GLFW/glfw3.h>
+#include "viewer/glfw_library.hpp"
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -86,15 +85,15 @@ class Viewer {
   int run() {
     window_ = open_viewer_window(scene_.width, scene_.height, "shadergrade view", window_image_);
     if (!window_) return kExitSetup;
-    glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-      if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->key(key);
+    glfw().SetWindowUserPointer(window_, this);
+    glfw().SetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+      if (action == GLFW_PRESS) static_cast<Viewer*>(glfw().GetWindowUserPointer(w))->key(key);
     });
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
-      static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_button(button, action, mods);
+    glfw().SetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+      static_cast<Viewer*>(glfw().GetWindowUserPointer(w))->on_button(button, action, mods);
     });
-    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
-      static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
+    glfw().SetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      static_cast<Viewer*>(glfw().GetWindowUserPointer(w))->on_cursor(x, y);
     });
     std::cout << "view: task '" << task_.id << "', scene '" << scene_.id
               << "'. Keys: 1 yours, 2 reference, 3 heat map, 4 split, Tab next, R reload, P "
@@ -102,8 +101,8 @@ class Viewer {
               << std::flush;
 
     rebuild();
-    while (!glfwWindowShouldClose(window_)) {
-      glfwWaitEventsTimeout(0.25);  // also the pace of the file watch
+    while (!glfw().WindowShouldClose(window_)) {
+      glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
       drag();
       if (student_changed()) {
         std::cout << "view: reloading " << display_path(student_) << "\n" << std::flush;
@@ -111,8 +110,8 @@ class Viewer {
       }
       if (dirty_) show();
     }
-    glfwDestroyWindow(window_);
-    glfwTerminate();
+    glfw().DestroyWindow(window_);
+    glfw().Terminate();
     return kExitPass;
   }
 
@@ -147,7 +146,7 @@ class Viewer {
         break;
       case GLFW_KEY_ESCAPE:
       case GLFW_KEY_Q:
-        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        glfw().SetWindowShouldClose(window_, GLFW_TRUE);
         break;
       default:
         return;
@@ -161,7 +160,7 @@ class Viewer {
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
     dragging_ = action == GLFW_PRESS;
     drag_light_ = (mods & GLFW_MOD_SHIFT) != 0;
-    glfwGetCursorPos(window_, &last_x_, &last_y_);
+    glfw().GetCursorPos(window_, &last_x_, &last_y_);
   }
 
   void on_cursor(double x, double y) {
@@ -231,7 +230,7 @@ class Viewer {
   void render() {
     // And the other way round: glvnd binds an EGL context only while no GLX
     // context is current, so the window's is released before the grader draws.
-    glfwMakeContextCurrent(nullptr);
+    glfw().MakeContextCurrent(nullptr);
     // The grader tells a moved view from the sheet's scene by its content:
     // it keeps the mesh and textures, and draws the view's images afresh.
     const SceneSpec& scene = scene_;
@@ -299,17 +298,15 @@ class Viewer {
     // Release and bind: see the top of this file. glvnd binds a GLX context
     // only while no EGL context is current, so an EGL grader's is released
     // (its backend binds it again before it draws).
-    if (eglGetCurrentContext() != EGL_NO_CONTEXT) {
-      eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    }
-    glfwMakeContextCurrent(nullptr);
-    glfwMakeContextCurrent(window_);
-    glfwSetWindowTitle(window_, (title_ + " [" + mode_name(mode_) + "]").c_str());
+    release_egl_context();
+    glfw().MakeContextCurrent(nullptr);
+    glfw().MakeContextCurrent(window_);
+    glfw().SetWindowTitle(window_, (title_ + " [" + mode_name(mode_) + "]").c_str());
     int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
+    glfw().GetFramebufferSize(window_, &width, &height);
     window_image_.present(shown(), width, height);
     if (pending_screenshot_) save_screenshot(width, height);
-    glfwSwapBuffers(window_);
+    glfw().SwapBuffers(window_);
   }
 
   // What the window shows, read back from its back buffer.

@@ -1,7 +1,7 @@
 #define GLFW_INCLUDE_GLEXT  // the PFNGL...PROC types of GL 3
 #include "viewer/window_image.hpp"
 
-#include <GLFW/glfw3.h>
+#include "viewer/glfw_library.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -27,7 +27,7 @@ struct WindowImage::Gl {
   decltype(&::glReadBuffer) ReadBuffer;
 
   bool load() {
-    auto get = [](const char* name) { return glfwGetProcAddress(name); };
+    auto get = [](const char* name) { return glfw().GetProcAddress(name); };
     GenTextures = reinterpret_cast<decltype(GenTextures)>(get("glGenTextures"));
     BindTexture = reinterpret_cast<decltype(BindTexture)>(get("glBindTexture"));
     TexImage2D = reinterpret_cast<decltype(TexImage2D)>(get("glTexImage2D"));
@@ -99,24 +99,28 @@ Image WindowImage::read_back(int width, int height) {
 }
 
 GLFWwindow* open_viewer_window(int width, int height, const char* title, WindowImage& image) {
-  if (!glfwInit()) {
+  if (!glfw().error.empty()) {
+    std::cerr << "error: cannot open a window: " << glfw().error << " (is libglfw3 installed?)\n";
+    return nullptr;
+  }
+  if (!glfw().Init()) {
     std::cerr << "error: cannot open a window (no display? set DISPLAY, or run under xvfb-run)\n";
     return nullptr;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(width, height, title, nullptr, nullptr);
+  glfw().WindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfw().WindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfw().WindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfw().WindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  GLFWwindow* window = glfw().CreateWindow(width, height, title, nullptr, nullptr);
   if (!window) {
     std::cerr << "error: cannot create a window with an OpenGL 3.3 core context\n";
-    glfwTerminate();
+    glfw().Terminate();
     return nullptr;
   }
-  glfwMakeContextCurrent(window);
+  glfw().MakeContextCurrent(window);
   if (!image.init()) {
     std::cerr << "error: the window's OpenGL lacks the functions the viewer needs\n";
-    glfwTerminate();
+    glfw().Terminate();
     return nullptr;
   }
   return window;
