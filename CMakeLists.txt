@@ -183,8 +183,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Loaded by libEGL and OSMesa at run time, so no linked library names them.
-# So are libEGL and libOSMesa themselves (opened by the renderer).
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libegl-mesa0, libgl1-mesa-dri")
+# So are libEGL and libOSMesa (opened by the renderer) and GLFW (by the viewer).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libegl-mesa0, libgl1-mesa-dri, libglfw3 | libglfw3-wayland")
 if(SHADERGRADE_HAVE_OSMESA)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libosmesa6")
 endif()
