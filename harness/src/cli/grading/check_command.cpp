@@ -233,9 +233,14 @@ int run_check(CheckOptions opt) {
   if (opt.run.student.empty()) opt.run.student = sheet->default_student_dir.string();
   if (opt.run.student.empty()) opt.run.student = "student/" + sheet->id;
   opt.run.time_limit = opt.common.time_limit;
-  Grader grader(sheet.value(), check_grader_options(opt, *sheet));
+  GraderOptions options = check_grader_options(opt, *sheet);
+  // The watch matches failing renders against the known mistakes itself,
+  // after the verdicts are on screen (check_watch.cpp).
+  if (opt.watch) options.diagnose = false;
+  Grader grader(sheet.value(), options);
   if (opt.serve) return serve_checks(grader, opt.run);
   opt.run.relaunch = !opt.no_relaunch;
+  if (opt.watch) return watch_checks(grader, opt.run);
   return check_student(grader, opt.run);
 }
 
@@ -249,7 +254,8 @@ Command add_check_command(CLI::App& app) {
                          "  shadergrade check --task phong --out out/\n"
                          "  shadergrade check --student ~/sheet1 --json results.json\n"
                          "  shadergrade check --html --lang de\n"
-                         "  shadergrade check --quiet --junit out/junit.xml");
+                         "  shadergrade check --quiet --junit out/junit.xml\n"
+                         "  shadergrade check --watch");
   add_common(cmd, opt->common);
   cmd->add_option("--student", opt->run.student,
                   "the student's folder (default: the sheet's, student/sheet1)");
@@ -296,6 +302,9 @@ Command add_check_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 36000.0));
 
+  cmd->add_flag("--watch", opt->watch,
+                "check again each task whose shaders are saved, until q and Enter: a compact "
+                "summary after each save, the full report on Enter");
   cmd->add_flag("--serve", opt->serve,
                 "for `shadergrade grade`: prepare once, then check the students named on "
                 "standard input, each in a child process of its own")

@@ -47,6 +47,7 @@ struct CheckOptions {
   bool baked = false;
   bool no_cache = false;
   bool serve = false;
+  bool watch = false;
   bool no_relaunch = false;
 };
 
@@ -55,6 +56,10 @@ GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& she
 // Grades the student, prints the report and writes the files `run` names.
 // Returns the exit code of `shadergrade check`.
 int check_student(Grader& grader, const CheckRun& run);
+
+// `check --watch` (check_watch.cpp): checks the student, then again each
+// task whose files are saved, until standard input says q or ends.
+int watch_checks(Grader& grader, const CheckRun& run);
 
 // The server of `check --serve` (check_server.cpp): answers one request
 // line on standard input with one reply line on standard output, until

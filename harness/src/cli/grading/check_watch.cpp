@@ -1,0 +1,265 @@
+// `shadergrade check --watch`: the check kept open while a student edits,
+// for a terminal without a display (WSL, SSH, a lab machine). One grader
+// lives for the whole session, so a save costs only the changed task's
+// compiles, renders and comparisons: its backend, the references and the
+// unchanged tasks' results stay.
+//
+// The student's folder is watched with inotify. An editor's save is one or
+// more events (a write, or a new file renamed over the old one); those that
+// arrive within a short settle time are taken together, mapped to the tasks
+// whose shader files they name, and only those tasks are checked again.
+// After each check the compact summary (the tasks' verdicts and the total)
+// is drawn anew; Enter prints the last full report, q and Enter (or the end
+// of standard input) ends the session. The summary comes first: matching a
+// failing render against the known mistakes, which the summary does not
+// show, costs more than the check itself, so it runs after the summary is on
+// screen and before the next save is read.
+//
+// A shader that hangs or crashes the renderer ends this process as it
+// would end a plain check; the relaunch starts the watch again with that
+// task settled, and the next save of its files checks it afresh.
+
+#include <poll.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <set>
+#include <string>
+
+#include "grading/check_command.hpp"
+#include "shadergrade/report.hpp"
+#include "shadergrade/supervise.hpp"
+
+namespace sg::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Events closer together than this are one save (an editor's write, rename
+// and attribute change come within a few milliseconds).
+constexpr int kSettleMilliseconds = 30;
+
+// The tasks whose vertex or fragment file is `name`.
+std::set<std::string> tasks_of_file(const SheetSpec& sheet, const std::string& name,
+                                    const std::vector<std::string>& selected) {
+  std::set<std::string> out;
+  for (const TaskSpec& task : sheet.tasks) {
+    if (!selected.empty() &&
+        std::find(selected.begin(), selected.end(), task.id) == selected.end()) {
+      continue;
+    }
+    if (task.vertex_file == name || task.fragment_file == name) out.insert(task.id);
+  }
+  return out;
+}
+
+// Reads every pending inotify event and adds the tasks they touch.
+bool read_events(int fd, const SheetSpec& sheet, const std::vector<std::string>& selected,
+                 std::set<std::string>& changed) {
+  alignas(inotify_event) std::array<char, 8192> buffer{};
+  for (;;) {
+    const ssize_t length = read(fd, buffer.data(), buffer.size());
+    if (length < 0) return errno == EAGAIN || errno == EINTR;
+    if (length == 0) return true;
+    for (ssize_t at = 0; at < length;) {
+      const auto* event = reinterpret_cast<const inotify_event*>(buffer.data() + at);
+      if (event->len > 0) {
+        for (const std::string& task : tasks_of_file(sheet, event->name, selected)) {
+          changed.insert(task);
+        }
+      }
+      at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
+    }
+  }
+}
+
+// The tasks of `fresh` replace theirs in `last`, in the sheet's order.
+void merge(CheckResult& last, CheckResult fresh) {
+  for (TaskResult& task : fresh.tasks) {
+    auto it = std::find_if(last.tasks.begin(), last.tasks.end(),
+                           [&](const TaskResult& t) { return t.task_id == task.task_id; });
+    if (it != last.tasks.end()) *it = std::move(task);
+  }
+  last.diagnostics = std::move(fresh.diagnostics);
+  last.renderer = fresh.renderer;
+  last.backend = fresh.backend;
+}
+
+class Session {
+ public:
+  Session(Grader& grader, const CheckRun& run) : grader_(grader), run_(run) {
+    terminal_.color = use_color(run.color);
+    terminal_.language = run.language;
+    terminal_.verbose = run.verbose;
+    redraw_ = isatty(STDOUT_FILENO) == 1;
+  }
+
+  int run(const std::map<std::string, Grader::Settled>& settled) {
+    const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    if (fd < 0 || inotify_add_watch(fd, run_.student.c_str(),
+                                    IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE |
+                                        IN_MOVED_FROM) < 0) {
+      std::cerr << "error: cannot watch " << run_.student << ": " << std::strerror(errno)
+                << "\n";
+      if (fd >= 0) close(fd);
+      return kExitSetup;
+    }
+    last_ = checked(run_.tasks, settled);
+    show({});
+    explain(last_);
+    for (bool watching = true; watching;) {
+      std::array<pollfd, 2> waits = {pollfd{fd, POLLIN, 0}, pollfd{STDIN_FILENO, POLLIN, 0}};
+      if (poll(waits.data(), waits.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      if (waits[1].revents & (POLLIN | POLLHUP)) watching = answer_input();
+      if (waits[0].revents & POLLIN) {
+        std::set<std::string> changed;
+        if (!read_events(fd, grader_.sheet(), run_.tasks, changed)) break;
+        // Let the rest of the save arrive.
+        while (poll(waits.data(), 1, kSettleMilliseconds) > 0) {
+          read_events(fd, grader_.sheet(), run_.tasks, changed);
+        }
+        if (changed.empty()) continue;
+        const std::vector<std::string> tasks(changed.begin(), changed.end());
+        CheckResult fresh = checked(tasks, {});
+        merge(last_, fresh);
+        show(changed);
+        explain(fresh);
+        merge(last_, std::move(fresh));
+      }
+    }
+    close(fd);
+    return last_.all_passed() ? kExitPass : kExitFail;
+  }
+
+ private:
+  CheckResult checked(const std::vector<std::string>& tasks,
+                      const std::map<std::string, Grader::Settled>& settled) {
+    Watchdog::GiveUp give_up;
+    if (run_.relaunch) {
+      give_up = [](const std::string& task, const std::string& why) {
+        std::fprintf(stderr, "Watching again in a fresh process.\n");
+        relaunch_after_timeout(task, why);
+      };
+    }
+    const auto started = std::chrono::steady_clock::now();
+    CheckResult result = [&] {
+      Watchdog watchdog(grader_, run_.time_limit, run_.task_time_limit, give_up);
+      return grader_.check(run_.student, tasks, settled);
+    }();
+    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+  }
+
+  // The known mistakes each failing scene resembles (the grader was made
+  // without its diagnosis, see run_check), then the images.
+  void explain(CheckResult& result) {
+    {
+      Watchdog watchdog(grader_, run_.time_limit, run_.task_time_limit, {});
+      for (TaskResult& task_result : result.tasks) {
+        const TaskSpec* task = grader_.sheet().find_task(task_result.task_id);
+        if (task == nullptr) continue;
+        bool matched = false;
+        for (SceneResult& scene_result : task_result.scenes) {
+          const SceneSpec* scene = grader_.sheet().find_scene(scene_result.scene_id);
+          if (scene == nullptr || scene_result.passed || !scene_result.rendered) continue;
+          scene_result.mistake =
+              grader_.diagnose(*task, *scene, scene_result.student, scene_result.comparison);
+          matched = true;
+        }
+        if (matched) settle_equal_matches(task_result.scenes);
+      }
+    }
+    if (!result.all_passed()) {
+      for (const Diagnostic& d : grader_.mistakes_diagnostics()) {
+        result.diagnostics.warning(d.file, d.line,
+                                   "known-mistakes catalogue: " + d.message +
+                                       " (failing scenes are not matched against known mistakes)",
+                                   d.column);
+      }
+    }
+    ImageIndex fresh;
+    const ImagePolicy policy = run_.images == "all"    ? ImagePolicy::all
+                               : run_.images == "none" ? ImagePolicy::none
+                                                       : ImagePolicy::failing;
+    print_diagnostics(write_scene_images(result, run_.out, policy, fresh));
+    for (auto& [key, paths] : fresh) images_[key] = paths;
+  }
+
+  // The compact summary, drawn over the last one on a terminal.
+  void show(const std::set<std::string>& changed) {
+    TerminalOptions compact = terminal_;
+    compact.quiet = true;
+    if (redraw_) std::cout << "\x1b[H\x1b[2J";
+    std::cout << terminal_report(last_, grader_.sheet(), images_, compact);
+    if (!changed.empty()) {
+      std::string names;
+      for (const std::string& task : changed) names += (names.empty() ? "" : ", ") + task;
+      std::printf("checked again: %s (%.2f s)\n", names.c_str(), seconds_);
+    }
+    prompt();
+  }
+
+  // What standard input holds now, line by line (read from the descriptor,
+  // which poll watches, not through a buffered stream): an empty line
+  // prints the full report, q ends the session, and so does the end of it.
+  bool answer_input() {
+    std::array<char, 256> buffer{};
+    const ssize_t length = read(STDIN_FILENO, buffer.data(), buffer.size());
+    if (length < 0) return errno == EINTR || errno == EAGAIN;
+    if (length == 0) return false;
+    input_.append(buffer.data(), static_cast<std::size_t>(length));
+    for (std::size_t end; (end = input_.find('\n')) != std::string::npos;) {
+      const std::string line = input_.substr(0, end);
+      input_.erase(0, end + 1);
+      if (line == "q" || line == "quit") return false;
+      if (redraw_) std::cout << "\x1b[H\x1b[2J";
+      std::cout << terminal_report(last_, grader_.sheet(), images_, terminal_);
+      prompt();
+    }
+    return true;
+  }
+
+  void prompt() const {
+    std::cout << "watching " << run_.student
+              << " for saves; Enter: the full report, q Enter: quit" << std::endl;
+  }
+
+  Grader& grader_;
+  const CheckRun& run_;
+  TerminalOptions terminal_;
+  bool redraw_ = false;
+  CheckResult last_;
+  ImageIndex images_;
+  double seconds_ = 0;
+  std::string input_;  // standard input not yet ended by a newline
+};
+
+}  // namespace
+
+int watch_checks(Grader& grader, const CheckRun& run) {
+  std::vector<std::string> malformed;
+  const auto settled = parse_settled(run.settled, malformed);
+  for (const auto& m : malformed)
+    std::cerr << "error: --settled " << m << ": not TASK=VERDICT:DETAIL\n";
+  if (!malformed.empty()) return kExitSetup;
+  std::error_code ec;
+  if (!fs::is_directory(run.student, ec)) {
+    std::cerr << "error: " << run.student << " is not a folder to watch\n";
+    return kExitSetup;
+  }
+  if (run.relaunch) arm_relaunch(grader);
+  return Session(grader, run).run(settled);
+}
+
+}  // namespace sg::cli
