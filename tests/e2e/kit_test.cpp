@@ -142,7 +142,8 @@ TEST(KitCommand, OfSheet3ChecksSheet3WithItsPasses) {
     EXPECT_TRUE(fs::exists(kit / "exercises/sheet3/passes" / pass)) << pass;
   }
   EXPECT_TRUE(fs::exists(kit / "exercises/sheet3/assets/courtyard.obj"));
-  EXPECT_TRUE(fs::exists(kit / "reference/sheet3/images/mistakes/tonemap/not-encoded/bright-sphere.png"));
+  EXPECT_TRUE(
+      fs::exists(kit / "reference/sheet3/images/mistakes/tonemap/not-encoded/bright-sphere.png"));
 
   const fs::path reference = source_dir() / "reference/sheet3";
   copy_shaders({reference, reference / "mistakes/tonemap/not-encoded"}, kit / "student/sheet3");
@@ -155,7 +156,8 @@ TEST(KitCommand, OfSheet3ChecksSheet3WithItsPasses) {
   EXPECT_NE(r.output.find("envmap      PASS"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("microfacet  PASS"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("tonemap     FAIL"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("the curve's linear result is written as it is"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the curve's linear result is written as it is"), std::string::npos)
+      << r.output;
 }
 
 TEST(KitCommand, RefusesAGradingFileAndAFolderInUse) {

@@ -164,8 +164,8 @@ const Display& initialised_display(bool software) {
     }
     EGLint major = 0, minor = 0;
     if (!egl().Initialize(d.display, &major, &minor)) {
-      d.error =
-          "eglInitialize failed on the " + d.platform + " (" + egl_error_name(egl().GetError()) + ")";
+      d.error = "eglInitialize failed on the " + d.platform + " (" +
+                egl_error_name(egl().GetError()) + ")";
       d.display = EGL_NO_DISPLAY;
     }
     return d;
@@ -278,9 +278,9 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& requ
   std::unique_ptr<GlContext> result =
       std::make_unique<EglContext>(display.display, context, display.platform);
   if (!result->make_current()) {
-    return single_error(
-        {}, 0,
-        "eglMakeCurrent failed for a new " + wanted + " (" + egl_error_name(egl().GetError()) + ")");
+    return single_error({}, 0,
+                        "eglMakeCurrent failed for a new " + wanted + " (" +
+                            egl_error_name(egl().GetError()) + ")");
   }
   return result;
 }
