@@ -22,7 +22,7 @@ import sys
 import tempfile
 import time
 
-PROMPT = b"for saves; Enter: the full report"
+PROMPT = b"for saves; Enter: the full report, q Enter: quit"
 
 
 def read_until(stream, marker, timeout):

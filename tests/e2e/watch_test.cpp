@@ -93,7 +93,7 @@ class Watch {
   std::string fresh_;
 };
 
-const char* const kPrompt = "for saves; Enter: the full report";
+const char* const kPrompt = "for saves; Enter: the full report, q Enter: quit";
 
 TEST(CheckWatch, ChecksAgainTheTaskWhoseShaderIsSavedAndEndsOnQ) {
   TempDir dir;

@@ -34,6 +34,7 @@
 #include <string>
 
 #include "grading/check_command.hpp"
+#include "shadergrade/lang.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/supervise.hpp"
 
@@ -205,7 +206,11 @@ class Session {
     if (!changed.empty()) {
       std::string names;
       for (const std::string& task : changed) names += (names.empty() ? "" : ", ") + task;
-      std::printf("checked again: %s (%.2f s)\n", names.c_str(), seconds_);
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%.2f", seconds_);
+      std::cout << lang::catalogue(run_.language)(
+                       "watch.checked_again", {{"tasks", names}, {"seconds", seconds}})
+                << "\n";
     }
     prompt();
   }
@@ -231,8 +236,8 @@ class Session {
   }
 
   void prompt() const {
-    std::cout << "watching " << run_.student
-              << " for saves; Enter: the full report, q Enter: quit" << std::endl;
+    std::cout << lang::catalogue(run_.language)("watch.prompt", {{"folder", run_.student}})
+              << std::endl;
   }
 
   Grader& grader_;
