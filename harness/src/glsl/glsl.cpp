@@ -169,6 +169,15 @@ bool report_stage(Diagnostics& out, const PreparedStage& p, const glsl::StageFac
     // way the code after it means nothing.
     out.add(lang::message(Severity::warning, p.source->path, line, "glsl.endless_loop"));
   }
+  for (const glsl::RunawayLoop& loop : facts.runaway_loops) {
+    // Once entered it never ends: the driver hangs on it, or stops it after
+    // so many iterations (llvmpipe: 65535 per loop) and draws whatever the
+    // loop left behind, seconds later.
+    out.add(lang::message(Severity::warning, p.source->path, loop.line, "glsl.runaway_loop",
+                          {{"counter", loop.counter},
+                           {"condition", loop.condition},
+                           {"step", loop.step}}));
+  }
   if (facts.compiled && facts.max_depth > kMaxSyntaxDepth) {
     // glslang copes; the GL driver's compiler recurses once per level and
     // runs out of stack (Mesa 22 crashes on a sum of some 15000 terms), so

@@ -857,6 +857,20 @@ TEST(Robustness, ALoopThatCannotEndIsAWarning) {
       << fine.diagnostics.to_string();
 }
 
+TEST(Robustness, ALoopWhoseCounterRunsAwayIsAWarningThatNamesIt) {
+  const std::string f =
+      "#version 330 core\nlayout(location = 0) out vec4 fragColor;\nuniform float uGamma;\n"
+      "void main() {\n  float k = 0.0;\n  for (int i = 0; i < 4; i--) { k += uGamma; }\n"
+      "  fragColor = vec4(k);\n}\n";
+  const ValidationResult r = validate(phong_vert(), f);
+  const Diagnostic& d = the_one(r.diagnostics, "does not end once it starts");
+  EXPECT_EQ(d.line, 6);
+  EXPECT_EQ(d.severity, Severity::warning);
+  EXPECT_NE(d.message.find("i < 4 stays true, since i-- never takes i toward its bound"),
+            std::string::npos)
+      << d.message;
+}
+
 TEST(Robustness, TooLargeFileIsRefused) {
   const ValidationResult r =
       validate(phong_vert(), "#version 330 core\n" + std::string(3u << 20, ' '));

@@ -117,6 +117,7 @@ void add_syntax_facts(StageFacts& facts, SyntaxFacts syntax) {
   facts.deepest_line = syntax.deepest_line;
   facts.depth_is_lower_bound = syntax.depth_is_lower_bound;
   facts.endless_loops = std::move(syntax.endless_loops);
+  facts.runaway_loops = std::move(syntax.runaway_loops);
   facts.private_arrays = std::move(syntax.private_arrays);
 }
 

@@ -24,6 +24,7 @@ struct StageFacts {
   int deepest_line = 0;
   bool depth_is_lower_bound = false;
   std::vector<int> endless_loops;
+  std::vector<RunawayLoop> runaway_loops;
   std::vector<PrivateArray> private_arrays;
   // compile_stage with link_alone: the stage linked as a program by itself.
   bool linked_alone = false;

@@ -4,8 +4,10 @@
 #include <array>
 #include <cctype>
 #include <cstdlib>
+#include <map>
 #include <optional>
 #include <set>
+#include <string>
 #include <utility>
 
 namespace sg::glsl {
@@ -750,20 +752,120 @@ class Scanner {
     note(level, line);
     note(level + 1, line);
     if (peek() != "(") return;
-    std::size_t test_from = 0, test_to = 0;
+    std::size_t init_from = 0, test_from = 0, test_to = 0, step_from = 0, step_to = 0;
     inside_bracket([&] {
+      init_from = pos_;
       statement(level + 1);  // the init, a declaration or expression with its ';'
       test_from = pos_;
       if (peek() != ";") note(level + 1 + expression().height, line);
       test_to = pos_;
       accept(";");
+      step_from = pos_;
       if (pos_ < end_) note(level + 1 + expression().height, line);
+      step_to = pos_;
     });
     const bool forever =
         test_to == test_from || (test_to == test_from + 1 && tokens_[test_from].text == "true");
     const std::size_t body = pos_;
     statement(level + 2);
-    if (forever && !can_leave(body, pos_)) facts_.endless_loops.push_back(line);
+    if (can_leave(body, pos_)) return;
+    if (forever) {
+      facts_.endless_loops.push_back(line);
+      return;
+    }
+    runaway_counter(line, {init_from, test_from}, {test_from, test_to}, {step_from, step_to},
+                    {body, pos_});
+  }
+
+  // ---- loops whose counter runs away ------------------------------------
+
+  struct Span {
+    std::size_t from = 0, to = 0;  // tokens [from, to)
+    std::size_t size() const { return to > from ? to - from : 0; }
+  };
+
+  std::string_view token(std::size_t i) const {
+    return i < tokens_.size() ? tokens_[i].text : std::string_view();
+  }
+
+  static bool is_number(std::string_view s) {
+    return !s.empty() && (std::isdigit(static_cast<unsigned char>(s.front())) ||
+                          (s.front() == '.' && s.size() > 1));
+  }
+
+  // The value of a number token (int or float, suffixes ignored).
+  static double number(std::string_view s) {
+    return std::strtod(std::string(s).c_str(), nullptr);
+  }
+
+  // Whether `name` is assigned or stepped anywhere in `span`.
+  bool changes(std::string_view name, Span span) const {
+    static const std::set<std::string_view> assigning = {
+        "=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
+    for (std::size_t i = span.from; i < span.to; ++i) {
+      if (token(i) != name) continue;
+      if (assigning.count(token(i + 1)) > 0) return true;
+      if (i > span.from && (token(i - 1) == "++" || token(i - 1) == "--")) return true;
+    }
+    return false;
+  }
+
+  // `for (int i = 0; i < n; i--)`: the test `i OP bound` (or `bound OP i`)
+  // with OP one of < <= > >=, a step of `i++`, `++i`, `i--`, `--i`,
+  // `i += c` or `i -= c` with a number c that moves i away from the bound
+  // or not at all, and a body that never assigns i. Where the start and
+  // the bound are both numbers, only a loop that is entered counts.
+  void runaway_counter(int line, Span init, Span test, Span step, Span body) {
+    if (test.size() != 3) return;
+    static const std::map<std::string_view, std::string_view> mirrored = {
+        {"<", ">"}, {"<=", ">="}, {">", "<"}, {">=", "<="}};
+    std::string_view op = token(test.from + 1);
+    if (mirrored.count(op) == 0) return;
+    std::string_view counter = token(test.from);
+    std::string_view bound = token(test.from + 2);
+    if (!is_identifier(counter)) {
+      // `8 > i`: the counter on the right.
+      std::swap(counter, bound);
+      op = mirrored.at(op);
+    }
+    if (!is_identifier(counter) || bound == counter) return;
+    if (!is_number(bound) && !is_identifier(bound)) return;
+    double delta = 0;
+    std::string step_text;
+    for (std::size_t i = step.from; i < step.to; ++i) {
+      // "i--", "i -= 1"
+      if (step.size() > 2 && i > step.from) step_text += ' ';
+      step_text += std::string(token(i));
+    }
+    if (step.size() == 2 && token(step.from) == counter &&
+        (token(step.from + 1) == "++" || token(step.from + 1) == "--")) {
+      delta = token(step.from + 1) == "++" ? 1 : -1;
+    } else if (step.size() == 2 && token(step.from + 1) == counter &&
+               (token(step.from) == "++" || token(step.from) == "--")) {
+      delta = token(step.from) == "++" ? 1 : -1;
+    } else if (step.size() == 3 && token(step.from) == counter && is_number(token(step.from + 2)) &&
+               (token(step.from + 1) == "+=" || token(step.from + 1) == "-=")) {
+      delta = number(token(step.from + 2)) * (token(step.from + 1) == "+=" ? 1 : -1);
+    } else {
+      return;
+    }
+    const bool upward = op == "<" || op == "<=";
+    if (upward ? delta > 0 : delta < 0) return;  // it moves toward its bound
+    if (changes(counter, body)) return;
+    // The start, where init is `T i = number;` or `i = number;`.
+    if (is_number(bound) && init.size() >= 4 && token(init.to - 1) == ";" &&
+        token(init.to - 3) == "=" && token(init.to - 4) == counter && is_number(token(init.to - 2))) {
+      const double start = number(token(init.to - 2)), end = number(bound);
+      const bool entered = op == "<"    ? start < end
+                           : op == "<=" ? start <= end
+                           : op == ">"  ? start > end
+                                        : start >= end;
+      if (!entered) return;
+    }
+    facts_.runaway_loops.push_back({line, std::string(counter),
+                                    std::string(counter) + " " + std::string(op) + " " +
+                                        std::string(bound),
+                                    step_text});
   }
 
   // `(expression)` at pos_, its node at `level`.

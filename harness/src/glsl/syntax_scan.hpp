@@ -46,6 +46,14 @@ struct PrivateArray {
   long long components = 0;  // scalar components, all elements together
 };
 
+// A loop that runs away from its bound (see SyntaxFacts::runaway_loops).
+struct RunawayLoop {
+  int line = 0;
+  std::string counter;    // "i"
+  std::string condition;  // "i < 8"
+  std::string step;       // "i--"
+};
+
 struct SyntaxFacts {
   std::vector<DeclaredVariable> globals;
   // Names referred to in code (function bodies and initialisers), block
@@ -60,6 +68,10 @@ struct SyntaxFacts {
   // Lines of loops that cannot end: no condition (or the constant true) and
   // no break, return or discard in the body.
   std::vector<int> endless_loops;
+  // `for` loops whose counter moves away from its bound, or not at all
+  // (`i < n` with `i--` or `i += 0`), and which nothing in the body leaves
+  // or changes the counter of: once entered they never end.
+  std::vector<RunawayLoop> runaway_loops;
   std::vector<PrivateArray> private_arrays;  // with a size the scanner could work out
 };
 

@@ -173,6 +173,35 @@ TEST(SyntaxScan, LoopsWithoutConditionOrExitAreFound) {
   EXPECT_EQ(f.endless_loops, (std::vector<int>{2, 4, 5}));
 }
 
+TEST(SyntaxScan, CountersThatRunAwayFromTheirBoundAreFound) {
+  const SyntaxFacts f = scan_syntax(
+      "uniform int uCount;\n"                                            // 1
+      "void main() {\n"                                                  // 2
+      "  for (int i = 0; i < 8; i--) { x += 1.0; }\n"                    // 3 away
+      "  for (float t = 1.0; t > 0.0; t += 0.1) { x += t; }\n"           // 4 away
+      "  for (int j = 0; j < uCount; j += 0) { x += 1.0; }\n"            // 5 never moves
+      "  for (int k = 0; 8 > k; --k) { x += float(k); }\n"               // 6 bound first
+      "  for (int i = 0; i < 8; ++i) { x += 1.0; }\n"                    // 7 fine
+      "  for (int i = 9; i < 8; i--) { x += 1.0; }\n"                    // 8 never entered
+      "  for (int i = 0; i < 8; i--) { i += 2; }\n"                      // 9 body moves it
+      "  for (int i = 0; i < 8; i--) { if (x > 1.0) break; }\n"          // 10 can leave
+      "  for (int i = 0; i != 8; i--) { x += 1.0; }\n"                   // 11 != : not judged
+      "  for (int i = 0; i < 8; i = i - 1) { x += 1.0; }\n"              // 12 not judged
+      "}\n",
+      ShaderStage::fragment);
+  std::vector<int> lines;
+  for (const RunawayLoop& loop : f.runaway_loops) lines.push_back(loop.line);
+  EXPECT_EQ(lines, (std::vector<int>{3, 4, 5, 6}));
+  ASSERT_FALSE(f.runaway_loops.empty());
+  EXPECT_EQ(f.runaway_loops[0].counter, "i");
+  EXPECT_EQ(f.runaway_loops[0].condition, "i < 8");
+  EXPECT_EQ(f.runaway_loops[0].step, "i--");
+  ASSERT_EQ(f.runaway_loops.size(), 4u);
+  EXPECT_EQ(f.runaway_loops[2].step, "j += 0");
+  EXPECT_EQ(f.runaway_loops[3].condition, "k < 8");
+  EXPECT_TRUE(f.endless_loops.empty());
+}
+
 TEST(SyntaxScan, LocalArraysAreCountedInValues) {
   const SyntaxFacts f = scan_syntax(
       "const int K = 8;\n"
