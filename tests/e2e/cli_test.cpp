@@ -1,6 +1,8 @@
 // The real command on real folders: what a student sees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -143,6 +145,34 @@ TEST(CheckCommand, AnEndlessLoopIsATimeoutAndTheOtherTasksAreStillGraded) {
     EXPECT_NE(r.output.find(other), std::string::npos) << other << "\n" << r.output;
   }
   EXPECT_NE(r.output.find("30 / 40 points"), std::string::npos) << r.output;
+}
+
+// A loop the validation finds endless (its counter runs away from its
+// bound) is named at its task with its line, once one render of it has run
+// past the render bound, not after the driver's own loop cap (some 20 s).
+TEST(CheckCommand, ALoopThatDoesNotEndIsNamedWithItsLineInSeconds) {
+  TempDir student, out;
+  copy_reference_solutions(student.path());
+  std::string frag = read_text(student.path() / "phong.frag");
+  const std::string::size_type at = frag.find("    fragColor = vec4(color, 1.0);");
+  frag.replace(at, 33,
+               "    float k = 0.0;\n"
+               "    for (int i = 0; i < 4; i--) { k += uShininess; }\n"
+               "    fragColor = vec4(color + k * 1e-9, 1.0);");
+  const int loop_line =
+      1 + static_cast<int>(std::count(frag.begin(), frag.begin() + static_cast<long>(at), '\n')) + 1;
+  std::ofstream(student.path() / "phong.frag") << frag;
+  CommandResult r = run_shadergrade("check --render-time-limit 1 --color never --student '" +
+                                    student.path().string() + "' --out '" +
+                                    out.path().string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  const std::string where = "phong.frag:" + std::to_string(loop_line);
+  EXPECT_NE(r.output.find("a loop that does not end (" + where + ")"), std::string::npos)
+      << where << "\n" << r.output;
+  EXPECT_NE(r.output.find("phong      TIMEOUT 0 / 10 points"), std::string::npos) << r.output;
+  for (const char* other : {"gouraud    PASS", "normalmap  PASS", "gamma      PASS"}) {
+    EXPECT_NE(r.output.find(other), std::string::npos) << other << "\n" << r.output;
+  }
 }
 
 // A real SIGSEGV during a task (sent from outside, while the first task's

@@ -244,6 +244,12 @@ class Grader {
     std::chrono::steady_clock::time_point since;
     std::string task;  // the task being graded, empty between tasks
     std::chrono::steady_clock::time_point task_since;
+    // A draw of the student's own shaders (not a compile, a reference or a
+    // known mistake): what the render bound (Watchdog) applies to.
+    bool student_render = false;
+    // Where the validation of the student's shaders found a loop that does
+    // not end ("phong.frag:12"), empty if it found none.
+    std::string endless_loop;
   };
   Activity activity() const;
 
@@ -293,7 +299,7 @@ class Grader {
                                         const Solution& solution);
   Result<ReferenceImage> baked_image(const TaskSpec& task, const SceneSpec& scene,
                                      const Solution& solution);
-  void set_activity(std::string what);
+  void set_activity(std::string what, bool student_render = false);
   void set_task(const std::string& task_id);
   std::string render_key(const TaskSpec& task, const SceneSpec& scene,
                          const std::filesystem::path& shader_dir, const TextureSettings& textures);

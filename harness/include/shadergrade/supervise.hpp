@@ -39,8 +39,13 @@ class Watchdog {
   // `give_up` (may be empty) is called with the task and a sentence when
   // the limit is hit; when it returns, the process ends with kExitTimeout.
   using GiveUp = std::function<void(const std::string& task, const std::string& why)>;
+  // `render_limit` (0: the same as `limit_seconds`) bounds one draw of the
+  // student's own shaders more tightly than compiles and the sheet's
+  // renders: those scenes draw in milliseconds, so one that takes seconds
+  // holds a loop that does not end (llvmpipe stops such a loop only after
+  // 65535 iterations per pixel, some 20 s later, and draws what it left).
   Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds = 0,
-           GiveUp give_up = {});
+           GiveUp give_up = {}, double render_limit_seconds = 0);
   ~Watchdog();
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
@@ -51,6 +56,7 @@ class Watchdog {
   const Grader& grader_;
   const double limit_;
   const double task_limit_;
+  const double render_limit_;
   const GiveUp give_up_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -177,10 +177,11 @@ Grader::Activity Grader::activity() const {
   return activity_;
 }
 
-void Grader::set_activity(std::string what) {
+void Grader::set_activity(std::string what, bool student_render) {
   std::lock_guard<std::mutex> lock(activity_mutex_);
   activity_.what = std::move(what);
   activity_.since = std::chrono::steady_clock::now();
+  activity_.student_render = student_render;
 }
 
 void Grader::set_task(const std::string& task_id) {
@@ -192,6 +193,7 @@ void Grader::set_task(const std::string& task_id) {
   std::lock_guard<std::mutex> lock(activity_mutex_);
   activity_.task = task_id;
   activity_.task_since = std::chrono::steady_clock::now();
+  activity_.endless_loop.clear();
 }
 
 Result<std::string> Grader::renderer() {
@@ -520,6 +522,15 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     for (const SceneSpec* scene : scenes) result.scenes.push_back(unrendered(*scene));
     return result;
   }
+  // A loop the validation found endless names the watchdog's verdict if a
+  // render of these shaders does not end.
+  for (const Diagnostic& d : result.diagnostics) {
+    if (d.key == "glsl.runaway_loop" || d.key == "glsl.endless_loop") {
+      std::lock_guard<std::mutex> lock(activity_mutex_);
+      activity_.endless_loop = fs::path(d.file).filename().string() + ":" + std::to_string(d.line);
+      break;
+    }
+  }
 
   FlipOptions flip;
   flip.pixels_per_degree = sheet_.pixels_per_degree;
@@ -528,7 +539,8 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   bool any_error = false;
   for (const SceneSpec* scene : scenes) {
     SceneResult s = unrendered(*scene);
-    set_activity("rendering scene '" + scene->id + "' of task '" + task.id + "'");
+    set_activity("rendering scene '" + scene->id + "' of task '" + task.id + "'",
+                 /*student_render=*/true);
     Result<Image> image = [&] {
       Stopwatch watch(times_.render);
       return draw(task, *program, *scene, sheet_.textures);

@@ -15,10 +15,13 @@ std::string seconds(double s) { return std::to_string(static_cast<long>(s + 0.5)
 }  // namespace
 
 Watchdog::Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds,
-                   GiveUp give_up)
+                   GiveUp give_up, double render_limit_seconds)
     : grader_(grader),
       limit_(limit_seconds),
       task_limit_(task_limit_seconds),
+      render_limit_(render_limit_seconds > 0 && render_limit_seconds < limit_seconds
+                        ? render_limit_seconds
+                        : limit_seconds),
       give_up_(std::move(give_up)),
       thread_([this] { watch(); }) {}
 
@@ -39,7 +42,21 @@ void Watchdog::watch() {
     const double step = std::chrono::duration<double>(clock - now.since).count();
     const double task = std::chrono::duration<double>(clock - now.task_since).count();
     std::string why;  // the same words for the same shader on any machine
-    if (!now.what.empty() && step > limit_) {
+    if (now.student_render && render_limit_ < limit_ && step > render_limit_) {
+      if (!now.endless_loop.empty()) {
+        std::fprintf(stderr, "error: gave up after %.0f s %s: the loop at %s does not end\n",
+                     render_limit_, now.what.c_str(), now.endless_loop.c_str());
+        why = "a loop that does not end (" + now.endless_loop + "): the render was stopped " +
+              "after " + seconds(render_limit_) + " s";
+      } else {
+        std::fprintf(stderr,
+                     "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
+                     render_limit_, now.what.c_str());
+        why = "stopped after " + seconds(render_limit_) +
+              " s, the time limit of one render of your shaders (--render-time-limit): does a "
+              "loop in the shader never end?";
+      }
+    } else if (!now.what.empty() && step > limit_) {
       std::fprintf(stderr, "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
                    limit_, now.what.c_str());
       why = "stopped after " + seconds(limit_) +

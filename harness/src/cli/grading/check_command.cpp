@@ -146,7 +146,8 @@ int check_student(Grader& grader, const CheckRun& run) {
     };
   }
   CheckResult result = [&] {
-    Watchdog watchdog(grader, run.time_limit, run.task_time_limit, give_up);
+    Watchdog watchdog(grader, run.time_limit, run.task_time_limit, give_up,
+                      run.render_time_limit);
     return grader.check(run.student, run.tasks, settled);
   }();
   if (result.tasks.empty() && result.diagnostics.has_errors()) {
@@ -301,6 +302,11 @@ Command add_check_command(CLI::App& app) {
                   "seconds one whole task may take before the run is stopped (0: no limit)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 36000.0));
+  cmd->add_option("--render-time-limit", opt->run.render_time_limit,
+                  "seconds one render of the student's shaders may take (at most --time-limit): "
+                  "a scene that takes longer holds a loop that does not end")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
 
   cmd->add_flag("--watch", opt->watch,
                 "check again each task whose shaders are saved, until q and Enter: a compact "

@@ -34,6 +34,7 @@ struct CheckRun {
   bool conceal_hidden = false;
   double time_limit = 60;  // one compile or render
   double task_time_limit = 0;
+  double render_time_limit = 5;  // one draw of the student's shaders (Watchdog)
   // Start again without a task that hangs or crashes the process (see
   // supervise.hpp); off in a batch, which retries each task itself.
   bool relaunch = false;

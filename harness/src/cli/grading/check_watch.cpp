@@ -155,7 +155,8 @@ class Session {
     }
     const auto started = std::chrono::steady_clock::now();
     CheckResult result = [&] {
-      Watchdog watchdog(grader_, run_.time_limit, run_.task_time_limit, give_up);
+      Watchdog watchdog(grader_, run_.time_limit, run_.task_time_limit, give_up,
+                        run_.render_time_limit);
       return grader_.check(run_.student, tasks, settled);
     }();
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
