@@ -42,27 +42,27 @@ void Watchdog::watch() {
     const double step = std::chrono::duration<double>(clock - now.since).count();
     const double task = std::chrono::duration<double>(clock - now.task_since).count();
     std::string why;  // the same words for the same shader on any machine
-    if (now.student_render && render_limit_ < limit_ && step > render_limit_) {
-      if (!now.endless_loop.empty()) {
+    const bool past_render_bound = now.student_render && step > render_limit_;
+    if (past_render_bound || (!now.what.empty() && step > limit_)) {
+      const double bound = past_render_bound ? render_limit_ : limit_;
+      if (now.student_render && !now.endless_loop.empty()) {
         std::fprintf(stderr, "error: gave up after %.0f s %s: the loop at %s does not end\n",
-                     render_limit_, now.what.c_str(), now.endless_loop.c_str());
+                     bound, now.what.c_str(), now.endless_loop.c_str());
         why = "a loop that does not end (" + now.endless_loop + "): the render was stopped " +
-              "after " + seconds(render_limit_) + " s";
+              "after " + seconds(bound) + " s";
       } else {
         std::fprintf(stderr,
                      "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
-                     render_limit_, now.what.c_str());
-        why = "stopped after " + seconds(render_limit_) +
-              " s, the time limit of one render of your shaders (--render-time-limit): does a "
-              "loop in the shader never end?";
+                     bound, now.what.c_str());
+        why = past_render_bound && render_limit_ < limit_
+                  ? "stopped after " + seconds(bound) +
+                        " s, the time limit of one render of your shaders "
+                        "(--render-time-limit): does a loop in the shader never end?"
+                  : "stopped after " + seconds(bound) +
+                        " s, the time limit of one compile or render (--time-limit): does a "
+                        "loop in the shader never end, or is something in it huge (a large "
+                        "array, a loop the compiler unrolls)?";
       }
-    } else if (!now.what.empty() && step > limit_) {
-      std::fprintf(stderr, "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
-                   limit_, now.what.c_str());
-      why = "stopped after " + seconds(limit_) +
-            " s, the time limit of one compile or render (--time-limit): does a loop in the "
-            "shader never end, or is something in it huge (a large array, a loop the "
-            "compiler unrolls)?";
     } else if (task_limit_ > 0 && !now.task.empty() && task > task_limit_) {
       std::fprintf(stderr,
                    "error: gave up on task '%s' after %.0f s, its time limit, %s: does a loop "
