@@ -130,13 +130,18 @@ bool write_platform_results(const CheckResult& result, const SheetSpec& sheet,
 
 }  // namespace
 
-int check_student(Grader& grader, const CheckRun& run) {
-  const auto started = std::chrono::steady_clock::now();
+bool settled_tasks(const CheckRun& run, std::map<std::string, Grader::Settled>& settled) {
   std::vector<std::string> malformed;
-  const auto settled = parse_settled(run.settled, malformed);
+  settled = parse_settled(run.settled, malformed);
   for (const auto& m : malformed)
     std::cerr << "error: --settled " << m << ": not TASK=VERDICT:DETAIL\n";
-  if (!malformed.empty()) return kExitSetup;
+  return malformed.empty();
+}
+
+int check_student(Grader& grader, const CheckRun& run) {
+  const auto started = std::chrono::steady_clock::now();
+  std::map<std::string, Grader::Settled> settled;
+  if (!settled_tasks(run, settled)) return kExitSetup;
   Watchdog::GiveUp give_up;
   if (run.relaunch) {
     arm_relaunch(grader);

@@ -4,6 +4,7 @@
 // many students, each in a child process forked from the prepared one.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct CheckOptions {
 };
 
 GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& sheet);
+
+// The tasks an earlier process settled (--settled); false, said on stderr,
+// when a value is malformed.
+bool settled_tasks(const CheckRun& run, std::map<std::string, Grader::Settled>& settled);
 
 // Grades the student, prints the report and writes the files `run` names.
 // Returns the exit code of `shadergrade check`.

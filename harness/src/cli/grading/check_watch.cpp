@@ -254,11 +254,8 @@ class Session {
 }  // namespace
 
 int watch_checks(Grader& grader, const CheckRun& run) {
-  std::vector<std::string> malformed;
-  const auto settled = parse_settled(run.settled, malformed);
-  for (const auto& m : malformed)
-    std::cerr << "error: --settled " << m << ": not TASK=VERDICT:DETAIL\n";
-  if (!malformed.empty()) return kExitSetup;
+  std::map<std::string, Grader::Settled> settled;
+  if (!settled_tasks(run, settled)) return kExitSetup;
   std::error_code ec;
   if (!fs::is_directory(run.student, ec)) {
     std::cerr << "error: " << run.student << " is not a folder to watch\n";
