@@ -44,6 +44,7 @@ class Watchdog {
   // renders: those scenes draw in milliseconds, so one that takes seconds
   // holds a loop that does not end (llvmpipe stops such a loop only after
   // 65535 iterations per pixel, some 20 s later, and draws what it left).
+  // Where the validation found such a loop in them, the bound is 1 s.
   Watchdog(const Grader& grader, double limit_seconds, double task_limit_seconds = 0,
            GiveUp give_up = {}, double render_limit_seconds = 0);
   ~Watchdog();

@@ -1,5 +1,6 @@
 // The watchdog (supervise.hpp): a thread that looks at the grader's
 // activity five times a second.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,12 @@ namespace sg {
 namespace {
 
 std::string seconds(double s) { return std::to_string(static_cast<long>(s + 0.5)); }
+
+// The bound of a render whose shaders hold a loop the validation found
+// endless: such a render either skips the loop (and takes milliseconds) or
+// runs into it, which llvmpipe ends only at its iteration cap, seconds per
+// scene later, a few of them within the general render bound.
+constexpr double kFoundLoopSeconds = 1.0;
 
 }  // namespace
 
@@ -42,9 +49,11 @@ void Watchdog::watch() {
     const double step = std::chrono::duration<double>(clock - now.since).count();
     const double task = std::chrono::duration<double>(clock - now.task_since).count();
     std::string why;  // the same words for the same shader on any machine
-    const bool past_render_bound = now.student_render && step > render_limit_;
+    const double render_bound =
+        now.endless_loop.empty() ? render_limit_ : std::min(render_limit_, kFoundLoopSeconds);
+    const bool past_render_bound = now.student_render && step > render_bound;
     if (past_render_bound || (!now.what.empty() && step > limit_)) {
-      const double bound = past_render_bound ? render_limit_ : limit_;
+      const double bound = past_render_bound ? render_bound : limit_;
       if (now.student_render && !now.endless_loop.empty()) {
         std::fprintf(stderr, "error: gave up after %.0f s %s: the loop at %s does not end\n",
                      bound, now.what.c_str(), now.endless_loop.c_str());
@@ -54,7 +63,7 @@ void Watchdog::watch() {
         std::fprintf(stderr,
                      "error: gave up after %.0f s %s: does a loop in the shader never end?\n",
                      bound, now.what.c_str());
-        why = past_render_bound && render_limit_ < limit_
+        why = past_render_bound && render_bound < limit_
                   ? "stopped after " + seconds(bound) +
                         " s, the time limit of one render of your shaders "
                         "(--render-time-limit): does a loop in the shader never end?"
