@@ -181,6 +181,15 @@ class Grader {
   const std::vector<MistakeSpec>& mistakes();
   const Diagnostics& mistakes_diagnostics();
 
+  // Matches each failing, rendered scene of `result` that has no match yet
+  // against the known mistakes, then settles the matches that draw the
+  // same (settle_equal_matches). run_task does it unless the options turn
+  // the diagnosis off; `check --watch` does it after showing the verdicts.
+  void diagnose_failing_scenes(const TaskSpec& task, TaskResult& result);
+  // A broken catalogue costs the diagnosis, not the grade: its errors as
+  // warnings of a result in which a task fails.
+  void warn_of_broken_catalogue(CheckResult& result);
+
   // What a known mistake draws on a scene: rendered from its shaders where
   // they are present (and cached like a reference), else its baked image.
   Result<ReferenceImage> mistake_image(const TaskSpec& task, const MistakeSpec& mistake,

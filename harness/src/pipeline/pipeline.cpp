@@ -571,8 +571,6 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
         s.comparison = compare_images(*s.reference, s.student, task.tolerance, flip);
       }
       s.passed = s.comparison.passed();
-      if (!s.passed && options_.diagnose)
-        s.mistake = diagnose(task, *scene, s.student, s.comparison);
       if (s.passed && !options_.keep_passing_images) {
         s.student = Image();
         s.reference.reset();
@@ -583,7 +581,7 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     result.scenes.push_back(std::move(s));
   }
   (*backend())->release_program(*program);
-  settle_equal_matches(result.scenes);
+  if (options_.diagnose) diagnose_failing_scenes(task, result);
 
   const int total = static_cast<int>(result.scenes.size());
   const int passed = result.scenes_passed();
@@ -636,18 +634,30 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
     }
     result.tasks.push_back(run_task(task, student_dir));
   }
-  // A broken catalogue costs the diagnosis, not the grade: say so as a
-  // warning. (A translation's slip is the tutor's to see, in bake or
-  // validate: the diagnosis goes on.)
-  if (options_.diagnose && !result.all_passed() && mistakes_diagnostics().has_errors()) {
-    for (const Diagnostic& d : mistakes_diagnostics()) {
-      result.diagnostics.warning(d.file, d.line,
-                                 "known-mistakes catalogue: " + d.message +
-                                     " (failing scenes are not matched against known mistakes)",
-                                 d.column);
-    }
-  }
+  if (options_.diagnose) warn_of_broken_catalogue(result);
   return result;
+}
+
+void Grader::diagnose_failing_scenes(const TaskSpec& task, TaskResult& result) {
+  for (SceneResult& s : result.scenes) {
+    if (s.passed || !s.rendered || s.mistake) continue;
+    const SceneSpec* scene = sheet_.find_scene(s.scene_id);
+    if (scene == nullptr) continue;
+    s.mistake = diagnose(task, *scene, s.student, s.comparison);
+  }
+  settle_equal_matches(result.scenes);
+}
+
+// (A translation's slip is the tutor's to see, in bake or validate: the
+// diagnosis goes on.)
+void Grader::warn_of_broken_catalogue(CheckResult& result) {
+  if (result.all_passed() || !mistakes_diagnostics().has_errors()) return;
+  for (const Diagnostic& d : mistakes_diagnostics()) {
+    result.diagnostics.warning(d.file, d.line,
+                               "known-mistakes catalogue: " + d.message +
+                                   " (failing scenes are not matched against known mistakes)",
+                               d.column);
+  }
 }
 
 }  // namespace sg

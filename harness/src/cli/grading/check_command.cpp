@@ -130,6 +130,12 @@ bool write_platform_results(const CheckResult& result, const SheetSpec& sheet,
 
 }  // namespace
 
+ImagePolicy image_policy(const CheckRun& run) {
+  return run.images == "all"    ? ImagePolicy::all
+         : run.images == "none" ? ImagePolicy::none
+                                : ImagePolicy::failing;
+}
+
 bool settled_tasks(const CheckRun& run, std::map<std::string, Grader::Settled>& settled) {
   std::vector<std::string> malformed;
   settled = parse_settled(run.settled, malformed);
@@ -168,10 +174,7 @@ int check_student(Grader& grader, const CheckRun& run) {
   if (run.conceal_hidden) conceal_hidden_scenes(result);
 
   ImageIndex images;
-  const ImagePolicy policy = run.images == "all"    ? ImagePolicy::all
-                             : run.images == "none" ? ImagePolicy::none
-                                                    : ImagePolicy::failing;
-  Diagnostics written = write_scene_images(result, run.out, policy, images);
+  Diagnostics written = write_scene_images(result, run.out, image_policy(run), images);
   print_diagnostics(written);
 
   TerminalOptions terminal;

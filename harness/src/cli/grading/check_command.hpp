@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "shadergrade/pipeline.hpp"
+#include "shadergrade/report.hpp"
 #include "shadergrade/spec.hpp"
 
 namespace sg::cli {
@@ -54,6 +55,9 @@ struct CheckOptions {
 };
 
 GraderOptions check_grader_options(const CheckOptions& opt, const SheetSpec& sheet);
+
+// Which scenes get diff images (--images).
+ImagePolicy image_policy(const CheckRun& run);
 
 // The tasks an earlier process settled (--settled); false, said on stderr,
 // when a value is malformed.

@@ -169,32 +169,14 @@ class Session {
     {
       Watchdog watchdog(grader_, run_.time_limit, run_.task_time_limit, {});
       for (TaskResult& task_result : result.tasks) {
-        const TaskSpec* task = grader_.sheet().find_task(task_result.task_id);
-        if (task == nullptr) continue;
-        bool matched = false;
-        for (SceneResult& scene_result : task_result.scenes) {
-          const SceneSpec* scene = grader_.sheet().find_scene(scene_result.scene_id);
-          if (scene == nullptr || scene_result.passed || !scene_result.rendered) continue;
-          scene_result.mistake =
-              grader_.diagnose(*task, *scene, scene_result.student, scene_result.comparison);
-          matched = true;
+        if (const TaskSpec* task = grader_.sheet().find_task(task_result.task_id)) {
+          grader_.diagnose_failing_scenes(*task, task_result);
         }
-        if (matched) settle_equal_matches(task_result.scenes);
       }
     }
-    if (!result.all_passed()) {
-      for (const Diagnostic& d : grader_.mistakes_diagnostics()) {
-        result.diagnostics.warning(d.file, d.line,
-                                   "known-mistakes catalogue: " + d.message +
-                                       " (failing scenes are not matched against known mistakes)",
-                                   d.column);
-      }
-    }
+    grader_.warn_of_broken_catalogue(result);
     ImageIndex fresh;
-    const ImagePolicy policy = run_.images == "all"    ? ImagePolicy::all
-                               : run_.images == "none" ? ImagePolicy::none
-                                                       : ImagePolicy::failing;
-    print_diagnostics(write_scene_images(result, run_.out, policy, fresh));
+    print_diagnostics(write_scene_images(result, run_.out, image_policy(run_), fresh));
     for (auto& [key, paths] : fresh) images_[key] = paths;
   }
 
