@@ -1,4 +1,6 @@
 file(GLOB SHADERGRADE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The bare-OSMesa floor links nothing of the harness, only libOSMesa.
+list(REMOVE_ITEM SHADERGRADE_BENCHES ${CMAKE_CURRENT_SOURCE_DIR}/osmesa_floor.cpp)
 foreach(src ${SHADERGRADE_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -6,3 +8,10 @@ foreach(src ${SHADERGRADE_BENCHES})
   target_compile_definitions(${name} PRIVATE SHADERGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+
+if(SHADERGRADE_HAVE_OSMESA)
+  add_executable(osmesa_floor osmesa_floor.cpp)
+  target_link_libraries(osmesa_floor PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(osmesa_floor PRIVATE SHADERGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(osmesa_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
