@@ -181,8 +181,11 @@ std::string write(const Image& image, const fs::path& path, int bits) {
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // zlib's fastest level: diff images are written for every failing scene of
   // every run, and the default level takes several times longer for files
-  // only about a fifth smaller.
+  // only about a fifth smaller. One row filter, "up", rather than libpng's
+  // choice among all five for every row: that choice took more time than
+  // the compression, for files 3% smaller on renders and heat maps.
   png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y) {
     const float* src = image.pixel(0, y);
