@@ -1092,24 +1092,25 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
   const auto h = static_cast<std::size_t>(call.height);
   // Clamped below like a display would, NaN to 0; but a shader that computes
   // them has a bug the picture alone does not name.
+  // One pass over the read-back floats does both, counting and converting:
+  // it runs for every render of a check.
   std::size_t non_finite = 0;
-  for (std::size_t i = 0; i < w * h * 4; ++i) {
-    if (i % 4 != 3 && !std::isfinite(readback_[i])) ++non_finite;
+  for (std::size_t y = 0; y < h; ++y) {
+    const float* src = readback_.data() + (h - 1 - y) * w * 4;
+    float* dst = image.pixels.data() + y * w * 3;
+    for (std::size_t x = 0; x < w; ++x) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float v = src[4 * x + c];
+        non_finite += std::isfinite(v) ? 0 : 1;
+        dst[3 * x + c] = to_unit(v);
+      }
+    }
   }
   if (non_finite > 0) {
     diagnostics.warning({}, 0,
                         std::to_string(non_finite) +
                             " colour values the shaders computed are NaN or infinite (drawn as " +
                             "black or white)");
-  }
-  for (std::size_t y = 0; y < h; ++y) {
-    const float* src = readback_.data() + (h - 1 - y) * w * 4;
-    float* dst = image.pixels.data() + y * w * 3;
-    for (std::size_t x = 0; x < w; ++x) {
-      dst[3 * x + 0] = to_unit(src[4 * x + 0]);
-      dst[3 * x + 1] = to_unit(src[4 * x + 1]);
-      dst[3 * x + 2] = to_unit(src[4 * x + 2]);
-    }
   }
   if (diagnostics.empty()) return image;
   return Result<Image>(std::move(image), std::move(diagnostics));
