@@ -23,11 +23,23 @@ namespace {
 
 // Mean absolute difference of two same-sized images over all channels: a
 // cheap distance that ranks the known mistakes before FLIP confirms one.
+// It runs for every known mistake of every failing scene: eight partial sums
+// let the compiler use vector lanes, which one running sum forbids (float
+// addition is not associative); the ranking cannot tell the difference.
 double mean_absolute_difference(const Image& a, const Image& b) {
   if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1e30;
+  constexpr std::size_t kLanes = 8;
+  const std::size_t n = a.pixels.size(), whole = n - n % kLanes;
+  const float* pa = a.pixels.data();
+  const float* pb = b.pixels.data();
+  double lanes[kLanes] = {};
+  for (std::size_t i = 0; i < whole; i += kLanes) {
+    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] += std::fabs(pa[i + k] - pb[i + k]);
+  }
   double sum = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::fabs(a.pixels[i] - b.pixels[i]);
-  return sum / static_cast<double>(a.pixels.size());
+  for (double lane : lanes) sum += lane;
+  for (std::size_t i = whole; i < n; ++i) sum += std::fabs(pa[i] - pb[i]);
+  return sum / static_cast<double>(n);
 }
 
 }  // namespace
