@@ -125,6 +125,12 @@ struct GraderOptions {
   // them (when no images of passing scenes are written) a check of many
   // scenes holds and touches far less memory.
   bool keep_passing_images = true;
+  // Keep the references' images in memory once read, for a process that
+  // checks again (a watch, a viewer, a server whose checks are forked from
+  // it). A check that runs once reads each just once: kept, every one would
+  // take fresh memory, whose first touch costs more than reading the image
+  // again from the cache. (Without a cache folder they are always kept.)
+  bool remember_references = true;
 };
 
 // Where a task's reference image comes from: the solution shaders (rendered

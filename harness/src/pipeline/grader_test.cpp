@@ -152,6 +152,42 @@ TEST_F(FakeGrader, ASecondGraderTakesTheReferencesFromTheCache) {
   EXPECT_EQ(again.scenes[1].reference_origin, "cached");
 }
 
+// A check that runs once does not keep the references it read: a second
+// reading comes from the cache folder, not from memory, and never from a
+// new render; without a cache folder they are kept all the same.
+TEST_F(FakeGrader, ReferencesNotRememberedAreReadAgainFromTheCache) {
+  (void)grader(std::make_shared<FakeBackendCounts>(), /*cache=*/true)
+      ->run_task(sheet().tasks[0], dir_ / "student");  // fills the cache
+
+  GraderOptions options;
+  options.cache_dir = dir_ / "cache";
+  options.remember_references = false;
+  auto counts = std::make_shared<FakeBackendCounts>();
+  Grader g(sheet(), options);
+  g.use_backend(make_fake_backend(counts));
+  const TaskSpec& task = g.sheet().tasks[0];
+  const SceneSpec& scene = *g.sheet().find_scene("a");
+  auto first = g.reference(task, scene);
+  auto second = g.reference(task, scene);
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_EQ(first->origin, "cached");
+  EXPECT_EQ(second->origin, "cached");
+  EXPECT_NE(first->image.get(), second->image.get());  // read twice, not shared
+  EXPECT_EQ(first->image->pixels, second->image->pixels);
+  EXPECT_EQ(counts->draws, 0);
+
+  GraderOptions uncached;
+  uncached.remember_references = false;
+  auto drawn = std::make_shared<FakeBackendCounts>();
+  Grader h(sheet(), uncached);
+  h.use_backend(make_fake_backend(drawn));
+  auto once = h.reference(task, scene);
+  auto again = h.reference(task, scene);
+  ASSERT_TRUE(once.ok() && again.ok());
+  EXPECT_EQ(once->image.get(), again->image.get());
+  EXPECT_EQ(drawn->draws, 1);
+}
+
 TEST_F(FakeGrader, BakedImagesStandInForAbsentReferenceShaders) {
   // Bake: the references' images where a kit keeps them.
   {

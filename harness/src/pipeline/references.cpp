@@ -108,7 +108,9 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
   // afresh every time: neither kept in memory nor on disk, so orbiting
   // costs no memory, and never answered by a baked image of another view.
   const bool sheet_scene = of_the_sheet(scene);
-  const bool memoize = solution.memoize && sheet_scene;
+  // Without a cache folder a forgotten image would be drawn (or decoded) again.
+  const bool memoize = solution.memoize && sheet_scene &&
+                       (options_.remember_references || options_.cache_dir.empty());
   if (memoize) {
     if (auto it = images_.find(solution.memo); it != images_.end()) return it->second;
   }

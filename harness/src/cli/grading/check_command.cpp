@@ -246,6 +246,7 @@ int run_check(CheckOptions opt) {
   // The watch matches failing renders against the known mistakes itself,
   // after the verdicts are on screen (check_watch.cpp).
   if (opt.watch) options.diagnose = false;
+  options.remember_references = opt.watch || opt.serve;
   Grader grader(sheet.value(), options);
   if (opt.serve) return serve_checks(grader, opt.run);
   opt.run.relaunch = !opt.no_relaunch;
