@@ -242,7 +242,8 @@ class Grader {
   // process), so that cache keys are had without making a GL context here.
   void assume_backend(BackendInfo info);
 
-  // Prepares every graded scene and reads every reference image that the
+  // Prepares every graded scene (its mesh and the textures the sheet makes
+  // of its images) and reads every reference image that the
   // cache or the baked images hold, without rendering anything and without
   // a GL context: a process that forks a child per submission does this
   // once, and the children share the images. What is missing is left for

@@ -214,7 +214,12 @@ void Grader::assume_backend(BackendInfo info) { assumed_backend_ = std::move(inf
 void Grader::preload_references() {
   offline_ = true;
   for (const TaskSpec& task : sheet_.tasks) {
-    for (const SceneSpec* scene : scenes_of(task)) (void)reference(task, *scene);
+    for (const SceneSpec* scene : scenes_of(task)) {
+      (void)reference(task, *scene);
+      // The textures a student's render binds, made (mip levels and all)
+      // once here rather than in every child.
+      if (auto prepared = prepare(*scene)) (void)derived(**prepared, sheet_.textures);
+    }
   }
   (void)mistakes();
   offline_ = false;
