@@ -100,6 +100,21 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
                                   const ShaderInterface& contract,
                                   const ValidationOptions& options = {});
 
+// glslang makes the built-in declarations of a GLSL version, profile and
+// stage the first time a shader needs them (some 40 ms for a vertex and a
+// fragment stage of one version), and copies them for every later shader.
+// This makes them for the `#version` line of `shader_text` (nothing when it
+// has none, or one that is not a plain "NNN [core|compatibility|es]") by
+// compiling empty shaders of that version, so that the first validation of
+// a check need not: a check runs it beside the GL context's creation, a
+// server before it forks. Safe to call from any thread, and again.
+void warm_up_validation(const std::string& shader_text);
+
+// The version of `text`'s #version line as "NNN" or "NNN profile", or
+// nothing: the first line that is neither blank nor a line comment, where it
+// is a plain "#version NNN [core|compatibility|es]".
+std::optional<std::string> plain_version_line(std::string_view text);
+
 // Compiles a single stage and links it as a program of that stage alone, as
 // `glslangValidator -l` does: a missing main() or a geometry shader without
 // its primitive layouts is an error. No interface check.

@@ -164,6 +164,14 @@ class Grader {
     std::string message;
   };
 
+  // Makes glslang's built-in declarations for the GLSL versions that the
+  // vertex and fragment shaders of the tasks (all, or those in `task_ids`)
+  // in `dir` ask for (glsl.hpp). check() runs it beside the GL context's
+  // creation; a server runs it before it forks. Reads only the sheet and
+  // the files, so another thread may run it beside the grader's own.
+  void warm_up_validation(const std::filesystem::path& dir,
+                          const std::vector<std::string>& task_ids = {}) const;
+
   // Grades every task (or those in `task_ids`) of the student's folder; a
   // task in `settled` gets its verdict and message without being run.
   CheckResult check(const std::filesystem::path& student_dir,

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <utility>
 
@@ -339,6 +341,53 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
 
   if (result.linked) result.program = std::move(facts.reflection);
   return result;
+}
+
+std::optional<std::string> plain_version_line(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a byte-order mark
+  while (!text.empty()) {
+    const std::size_t end = std::min(text.find('\n'), text.size());
+    std::string_view line = text.substr(0, end);
+    text.remove_prefix(std::min(end + 1, text.size()));
+    if (const std::size_t comment = line.find("//"); comment != std::string_view::npos)
+      line = line.substr(0, comment);
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
+    while (!line.empty() && blank(line.back())) line.remove_suffix(1);
+    if (line.empty()) continue;
+    if (line.front() != '#') return std::nullopt;
+    line.remove_prefix(1);
+    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
+    if (line.substr(0, 7) != "version") return std::nullopt;
+    line.remove_prefix(7);
+    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
+    if (line.size() < 3 || !std::all_of(line.begin(), line.begin() + 3, [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c)) != 0;
+        })) {
+      return std::nullopt;
+    }
+    std::string_view number = line.substr(0, 3), profile = line.substr(3);
+    while (!profile.empty() && blank(profile.front())) profile.remove_prefix(1);
+    if (!profile.empty() && profile != "core" && profile != "compatibility" && profile != "es")
+      return std::nullopt;
+    return std::string(number) + (profile.empty() ? "" : " " + std::string(profile));
+  }
+  return std::nullopt;
+}
+
+void warm_up_validation(const std::string& shader_text) {
+  const auto version = plain_version_line(shader_text);
+  if (!version) return;
+  static std::mutex mutex;
+  static std::set<std::string> warmed;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!warmed.insert(*version).second) return;
+  }
+  const std::string head = "#version " + *version + "\n";
+  // Empty stages compile under every version and profile; the result is
+  // not looked at, only the built-in declarations it leaves made.
+  (void)glsl::compile_and_link(head + "void main() {}\n", head + "void main() {}\n", 110);
 }
 
 Diagnostics validate_stage(const ShaderSource& source, const ValidationOptions& options) {

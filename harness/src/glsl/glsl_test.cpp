@@ -999,9 +999,6 @@ TEST(StageFromPath, ExtensionsAndCompoundGlsl) {
   EXPECT_EQ(stage_from_short_name("fragment"), std::nullopt);
 }
 
-}  // namespace
-}  // namespace sg
-
 namespace sg {
 namespace {
 
@@ -1025,6 +1022,34 @@ TEST(Robustness, LocalArraysOverTheBoundAreAnErrorAtTheirLine) {
             std::string::npos)
       << d.message;
   EXPECT_NE(d.message.find("at most 4096"), std::string::npos) << d.message;
+}
+
+}  // namespace
+}  // namespace sg
+
+TEST(WarmUp, ReadsOnlyAPlainVersionLine) {
+  EXPECT_EQ(plain_version_line("#version 330 core\nvoid main() {}\n"), "330 core");
+  EXPECT_EQ(plain_version_line("\xEF\xBB\xBF// phong\r\n\r\n  #  version 300 es  \r\n"), "300 es");
+  EXPECT_EQ(plain_version_line("#version 410 // tessellation\n"), "410");
+  EXPECT_EQ(plain_version_line("void main() {}\n#version 330\n"), std::nullopt);
+  EXPECT_EQ(plain_version_line("#version 330 hostile\n"), std::nullopt);
+  EXPECT_EQ(plain_version_line("#version 33\n"), std::nullopt);
+  EXPECT_EQ(plain_version_line("#define V 330\n#version V\n"), std::nullopt);
+  EXPECT_EQ(plain_version_line(""), std::nullopt);
+}
+
+TEST(WarmUp, LeavesLaterValidationsAsTheyWere) {
+  // Warmed up for its version (twice, and from another thread), a
+  // shader's validation says what it says without the warm-up.
+  const std::string text = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+  std::thread other([&] { warm_up_validation(text); });
+  warm_up_validation(text);
+  other.join();
+  warm_up_validation("#version 330 nonsense\n");
+  const ShaderSource fragment{ShaderStage::fragment, "a.frag", text + "float broken = ;\n"};
+  Diagnostics d = validate_stage(fragment);
+  EXPECT_TRUE(d.has_errors());
+  EXPECT_FALSE(validate_stage({ShaderStage::fragment, "b.frag", text}).has_errors());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
+#include <thread>
 
 #include "shadergrade/contract.hpp"
 #include "shadergrade/files.hpp"
@@ -595,6 +596,21 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
   return result;
 }
 
+void Grader::warm_up_validation(const fs::path& dir,
+                                const std::vector<std::string>& task_ids) const {
+  for (const auto& task : sheet_.tasks) {
+    if (!task_ids.empty() &&
+        std::find(task_ids.begin(), task_ids.end(), task.id) == task_ids.end()) {
+      continue;
+    }
+    // read_shader's checks apply: no link out of the folder, no huge file.
+    for (const auto& [file, stage] : {std::pair{task.vertex_file, ShaderStage::vertex},
+                                      std::pair{task.fragment_file, ShaderStage::fragment}}) {
+      if (auto source = read_shader(dir / file, stage, dir)) sg::warm_up_validation(source->text);
+    }
+  }
+}
+
 CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::string>& task_ids,
                           const std::map<std::string, Settled>& settled) {
   CheckResult result;
@@ -615,12 +631,23 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
   }
   if (result.diagnostics.has_errors()) return result;
 
-  if (auto info = backend_info(); info) {
-    result.backend = *info;
-    result.renderer = info->description();
-  } else {
-    result.diagnostics.append(info.diagnostics());
-    return result;
+  {
+    // The first validation would wait some 40 ms for glslang's built-in
+    // declarations; they are made while the GL context is.
+    std::vector<std::string> to_run;
+    for (const auto& task : sheet_.tasks) {
+      const bool wanted = task_ids.empty() || std::find(task_ids.begin(), task_ids.end(),
+                                                        task.id) != task_ids.end();
+      if (wanted && settled.count(task.id) == 0) to_run.push_back(task.id);
+    }
+    std::jthread warm_up([&] { warm_up_validation(student_dir, to_run); });
+    if (auto info = backend_info(); info) {
+      result.backend = *info;
+      result.renderer = info->description();
+    } else {
+      result.diagnostics.append(info.diagnostics());
+      return result;
+    }
   }
   for (const auto& task : sheet_.tasks) {
     if (!task_ids.empty() &&

@@ -72,6 +72,10 @@ int serve_checks(Grader& grader, const CheckRun& defaults) {
   }
   grader.assume_backend(*backend);
   grader.preload_references();
+  // Made once here, the children forked below find glslang's built-in
+  // declarations made for the versions the sheet's shaders use.
+  grader.warm_up_validation(grader.sheet().reference_dir);
+  grader.warm_up_validation(grader.sheet().default_student_dir);
   reply(
       {{"ready", true}, {"renderer", backend->description()}, {"backend", backend_json(*backend)}});
 
