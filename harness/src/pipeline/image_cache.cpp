@@ -2,6 +2,7 @@
 #include "image_cache.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -64,10 +65,25 @@ std::optional<Image> read_cached_image(const fs::path& path) {
     return image;
   }
   if (std::memcmp(magic, kByteMagic, sizeof magic) != 0) return std::nullopt;
-  std::string bytes(image.pixels.size(), '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    image.pixels[i] = static_cast<float>(static_cast<std::uint8_t>(bytes[i])) / 255.0f;
+  // The bytes are read into the last quarter of the image's own buffer and
+  // widened in place, front to back: float i is written over bytes that are
+  // read already (byte j lies at 3n + j, float i ends at 4i + 4 <= 3n + i + 1
+  // for every i < n). A check reads a cached image per scene; a buffer of
+  // its own for the bytes cost as much again as reading them.
+  const std::size_t n = image.pixels.size();
+  auto* base = reinterpret_cast<unsigned char*>(image.pixels.data());
+  const unsigned char* bytes = base + 3 * n;
+  if (!in.read(reinterpret_cast<char*>(base + 3 * n), static_cast<std::streamsize>(n))) {
+    return std::nullopt;
+  }
+  static const auto levels = [] {
+    std::array<float, 256> out{};
+    for (int v = 0; v < 256; ++v) out[v] = static_cast<float>(v) / 255.0f;
+    return out;
+  }();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float value = levels[bytes[i]];
+    std::memcpy(base + 4 * i, &value, sizeof value);
   }
   return image;
 }
