@@ -20,7 +20,6 @@
 // task settled, and the next save of its files checks it afresh.
 
 #include <poll.h>
-#include <sys/inotify.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,12 +27,12 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
 #include <set>
 #include <string>
 
 #include "grading/check_command.hpp"
+#include "grading/save_watch.hpp"
 #include "shadergrade/lang.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/supervise.hpp"
@@ -62,24 +61,15 @@ std::set<std::string> tasks_of_file(const SheetSpec& sheet, const std::string& n
   return out;
 }
 
-// Reads every pending inotify event and adds the tasks they touch.
-bool read_events(int fd, const SheetSpec& sheet, const std::vector<std::string>& selected,
-                 std::set<std::string>& changed) {
-  alignas(inotify_event) std::array<char, 8192> buffer{};
-  for (;;) {
-    const ssize_t length = read(fd, buffer.data(), buffer.size());
-    if (length < 0) return errno == EAGAIN || errno == EINTR;
-    if (length == 0) return true;
-    for (ssize_t at = 0; at < length;) {
-      const auto* event = reinterpret_cast<const inotify_event*>(buffer.data() + at);
-      if (event->len > 0) {
-        for (const std::string& task : tasks_of_file(sheet, event->name, selected)) {
-          changed.insert(task);
-        }
-      }
-      at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
-    }
+// Reads every pending event of the watch and adds the tasks they touch.
+bool read_events(SaveWatch& watch, const SheetSpec& sheet,
+                 const std::vector<std::string>& selected, std::set<std::string>& changed) {
+  std::set<std::string> names;
+  const bool ok = watch.read(names);
+  for (const std::string& name : names) {
+    for (const std::string& task : tasks_of_file(sheet, name, selected)) changed.insert(task);
   }
+  return ok;
 }
 
 // The tasks of `fresh` replace theirs in `last`, in the sheet's order.
@@ -104,15 +94,12 @@ class Session {
   }
 
   int run(const std::map<std::string, Grader::Settled>& settled) {
-    const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-    if (fd < 0 || inotify_add_watch(fd, run_.student.c_str(),
-                                    IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE |
-                                        IN_MOVED_FROM) < 0) {
-      std::cerr << "error: cannot watch " << run_.student << ": " << std::strerror(errno)
-                << "\n";
-      if (fd >= 0) close(fd);
+    SaveWatch watch(run_.student, WatchFor::every_step);
+    if (!watch.ok()) {
+      std::cerr << "error: cannot watch " << run_.student << ": " << watch.error() << "\n";
       return kExitSetup;
     }
+    const int fd = watch.fd();
     last_ = checked(run_.tasks, settled);
     show({});
     explain(last_);
@@ -125,10 +112,10 @@ class Session {
       if (waits[1].revents & (POLLIN | POLLHUP)) watching = answer_input();
       if (waits[0].revents & POLLIN) {
         std::set<std::string> changed;
-        if (!read_events(fd, grader_.sheet(), run_.tasks, changed)) break;
+        if (!read_events(watch, grader_.sheet(), run_.tasks, changed)) break;
         // Let the rest of the save arrive.
         while (poll(waits.data(), 1, kSettleMilliseconds) > 0) {
-          read_events(fd, grader_.sheet(), run_.tasks, changed);
+          read_events(watch, grader_.sheet(), run_.tasks, changed);
         }
         if (changed.empty()) continue;
         const std::vector<std::string> tasks(changed.begin(), changed.end());
@@ -139,7 +126,6 @@ class Session {
         merge(last_, std::move(fresh));
       }
     }
-    close(fd);
     return last_.all_passed() ? kExitPass : kExitFail;
   }
 
