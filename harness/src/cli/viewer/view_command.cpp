@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +50,7 @@ struct ViewOptions {
   std::string scene;
   std::string student;
   std::string out = "out";
+  bool frame_times = false;  // print when each frame after a reload was shown (bench/)
   MapViewOptions map;  // with --normal-map: the map preview instead of a task
 };
 
@@ -72,15 +74,29 @@ std::int64_t modified_time(const fs::path& file) {
   return static_cast<std::int64_t>(s.st_mtim.tv_sec) * 1000000000 + s.st_mtim.tv_nsec;
 }
 
+// Seconds on CLOCK_MONOTONIC, which steady_clock reads on Linux: the clock a
+// benchmark in another process (Python's time.monotonic()) reads too.
+double monotonic_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+double milliseconds_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
 class Viewer {
  public:
-  Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out)
+  Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out,
+         bool frame_times)
       : grader_(grader),
         task_(task),
         original_(scene),
         scene_(std::move(scene)),
         student_(std::move(student)),
-        out_(std::move(out)) {}
+        out_(std::move(out)),
+        frame_times_(frame_times) {}
 
   int run() {
     window_ = open_viewer_window(scene_.width, scene_.height, "shadergrade view", window_image_);
@@ -105,6 +121,7 @@ class Viewer {
       glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
       drag();
       if (student_changed()) {
+        reload_noticed_ = std::chrono::steady_clock::now();
         std::cout << "view: reloading " << display_path(student_) << "\n" << std::flush;
         rebuild();
       }
@@ -134,6 +151,7 @@ class Viewer {
         mode_ = static_cast<Mode>((static_cast<int>(mode_) + 1) % 4);
         break;
       case GLFW_KEY_R:
+        reload_noticed_ = std::chrono::steady_clock::now();
         rebuild();
         break;
       case GLFW_KEY_HOME:
@@ -210,6 +228,7 @@ class Viewer {
   void rebuild() {
     stamp_ =
         modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
+    reloaded_ = true;
     render();
   }
 
@@ -228,6 +247,8 @@ class Viewer {
   }
 
   void render() {
+    const auto started = std::chrono::steady_clock::now();
+    const PhaseTimes before = grader_.times();
     // And the other way round: glvnd binds an EGL context only while no GLX
     // context is current, so the window's is released before the grader draws.
     glfw().MakeContextCurrent(nullptr);
@@ -251,24 +272,41 @@ class Viewer {
       }
       if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
     }
+    const double student_ms = milliseconds_since(started);
     std::string verdict = "nothing to show yet";
+    double reference_ms = 0, compare_ms = 0;
     if (drawn) {
       student_image_ = std::move(drawn.value());
+      const auto reference_started = std::chrono::steady_clock::now();
       auto reference = grader_.reference(task_, scene);
       // A kit has baked references of the scene's own camera only.
       have_reference_ = reference.ok();
       if (have_reference_) reference_image_ = *reference->image;
+      reference_ms = milliseconds_since(reference_started);
+      const auto compare_started = std::chrono::steady_clock::now();
       const Comparison c = have_reference_
                                ? compare_images(reference_image_, student_image_, task_.tolerance)
                                : Comparison{};
       heatmap_ = have_reference_ ? magma_heatmap(c.flip)
                                  : Image(student_image_.width, student_image_.height, 0.0f);
+      compare_ms = milliseconds_since(compare_started);
       verdict = !have_reference_ ? "no reference for this view" : c.passed() ? "passes" : "differs";
     }
     title_ =
         "shadergrade view: " + task_.id + " / " + original_.id + " - " +
         (compile_error_.empty() ? verdict : compile_error_ + ", showing the last good version");
     if (compile_error_.empty()) std::cout << "view: rendered; " << verdict << "\n" << std::flush;
+    if (frame_times_ && reloaded_) {
+      const PhaseTimes& after = grader_.times();
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "student %.1f ms (validate %.1f, compile %.1f, draw %.1f), reference %.1f ms, "
+                    "compare %.1f ms",
+                    student_ms, 1000 * (after.validate - before.validate),
+                    1000 * (after.compile - before.compile), 1000 * (after.render - before.render),
+                    reference_ms, compare_ms);
+      reload_times_ = line;
+    }
     dirty_ = true;
   }
 
@@ -307,6 +345,15 @@ class Viewer {
     window_image_.present(shown(), width, height);
     if (pending_screenshot_) save_screenshot(width, height);
     glfw().SwapBuffers(window_);
+    // For bench/viewer_reload.py: when the frame after a save was handed to
+    // the window, on the clock the benchmark reads, and what it cost.
+    if (frame_times_ && reloaded_) {
+      std::printf("view: frame at %.6f s, %.1f ms after the reload was noticed; %s\n",
+                  monotonic_seconds(), milliseconds_since(reload_noticed_),
+                  reload_times_.c_str());
+      std::fflush(stdout);
+    }
+    reloaded_ = false;
   }
 
   // What the window shows, read back from its back buffer.
@@ -342,6 +389,10 @@ class Viewer {
   double last_x_ = 0, last_y_ = 0;
   double pending_x_ = 0, pending_y_ = 0;
   std::int64_t stamp_ = 0;
+  const bool frame_times_;
+  bool reloaded_ = false;  // the student's files were read again since the last frame
+  std::chrono::steady_clock::time_point reload_noticed_ = std::chrono::steady_clock::now();
+  std::string reload_times_;  // what the last reload's render cost, with --frame-times
 };
 
 int run_view(const ViewOptions& opt) {
@@ -386,7 +437,8 @@ int run_view(const ViewOptions& opt) {
   options.cache_dir = fs::path(opt.out) / ".cache";
   Grader grader(sheet.value(), options);
   const TaskSpec* graded_task = grader.sheet().find_task(opt.task);
-  Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out);
+  Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out,
+                opt.frame_times);
   return viewer.run();
 }
 
@@ -421,6 +473,9 @@ Command add_view_command(CLI::App& app) {
   cmd->add_option("--scene", opt->scene, "the scene (default: the task's first)");
   cmd->add_option("--student", opt->student, "the student's folder (default: the sheet's)");
   cmd->add_option("--out", opt->out, "folder for screenshots and the cache")->capture_default_str();
+  cmd->add_flag("--frame-times", opt->frame_times,
+                "print when each frame after a reload is shown (CLOCK_MONOTONIC)")
+      ->group("");  // for bench/viewer_reload.py: not in --help
   return {cmd, [opt] { return run_view(*opt); }};
 }
 
