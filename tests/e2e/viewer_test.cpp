@@ -76,7 +76,15 @@ class Viewer : public ::testing::TestWithParam<std::string> {
   }
   void TearDown() override {
     if (viewer_ > 0) kill(viewer_, SIGTERM);
-    if (xvfb_ > 0) kill(xvfb_, SIGTERM);
+    // Gone before the next test starts its own on the same display number
+    // (the same process id): a new server would find the old one's lock, and
+    // the old one's socket would be taken for the new one's until it ends.
+    if (xvfb_ > 0 && kill(xvfb_, SIGTERM) == 0) EXPECT_TRUE(wait_for([&] { return ended(xvfb_); }));
+  }
+  // Ended: an orphan that is gone, or a zombie waiting for its reaper.
+  static bool ended(int pid) {
+    return kill(pid, 0) != 0 ||
+           run_command("ps -p " + std::to_string(pid) + " -o stat= | grep -q Z").exit_code == 0;
   }
 
   std::string x(const std::string& command) const {
@@ -164,11 +172,25 @@ TEST_P(Viewer, ShowsYoursTheReferenceAndTheHeatMapAndReloadsOnSave) {
   EXPECT_TRUE(wait_for([&] { return title().find("passes") != std::string::npos; })) << title();
 
   key("Escape");
-  // It ends (an orphan that is gone, or a zombie waiting for its reaper).
-  EXPECT_TRUE(wait_for([&] {
-    return kill(viewer_, 0) != 0 ||
-           run_command("ps -p " + std::to_string(viewer_) + " -o stat= | grep -q Z").exit_code == 0;
-  }));
+  EXPECT_TRUE(wait_for([&] { return ended(viewer_); }));
+}
+
+// A save written aside and renamed over the student's file, keeping the old
+// file's modification time (as a tool that keeps times does, or a file
+// system whose times are coarser than two saves apart): the folder's watch
+// sees it where a look at the files' times would not, and it wakes the
+// window by itself, with no X event sent to it.
+TEST_P(Viewer, ReloadsASaveRenamedOverTheFileWithItsOldTimeWithoutAnyInput) {
+  ASSERT_TRUE(wait_for([&] { return title().find("differs") != std::string::npos; })) << title();
+  // Both files of the solution (the mistake's vertex shader differs too).
+  for (const std::string name : {"phong.vert", "phong.frag"}) {
+    const fs::path file = student_.path() / name;
+    const fs::path aside = student_.path() / ("." + name + ".new");
+    fs::copy_file(reference1_dir() / name, aside);
+    fs::last_write_time(aside, fs::last_write_time(file));
+    fs::rename(aside, file);
+  }
+  EXPECT_TRUE(wait_for([&] { return title().find("passes") != std::string::npos; })) << title();
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Viewer, ::testing::Values("osmesa", "egl"),

@@ -17,7 +17,9 @@ const GlfwApi& glfw() {
     SG_TAKE(MakeContextCurrent);
     SG_TAKE(GetProcAddress);
     SG_TAKE(SwapBuffers);
+    SG_TAKE(WaitEvents);
     SG_TAKE(WaitEventsTimeout);
+    SG_TAKE(PostEmptyEvent);
     SG_TAKE(WindowShouldClose);
     SG_TAKE(SetWindowShouldClose);
     SG_TAKE(SetWindowTitle);

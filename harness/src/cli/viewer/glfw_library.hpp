@@ -20,7 +20,9 @@ struct GlfwApi {
   decltype(&glfwMakeContextCurrent) MakeContextCurrent = nullptr;
   decltype(&glfwGetProcAddress) GetProcAddress = nullptr;
   decltype(&glfwSwapBuffers) SwapBuffers = nullptr;
+  decltype(&glfwWaitEvents) WaitEvents = nullptr;
   decltype(&glfwWaitEventsTimeout) WaitEventsTimeout = nullptr;
+  decltype(&glfwPostEmptyEvent) PostEmptyEvent = nullptr;  // the one of these any thread may call
   decltype(&glfwWindowShouldClose) WindowShouldClose = nullptr;
   decltype(&glfwSetWindowShouldClose) SetWindowShouldClose = nullptr;
   decltype(&glfwSetWindowTitle) SetWindowTitle = nullptr;

@@ -10,10 +10,19 @@
 // Keys: 1 yours, 2 reference, 3 heat map, 4 split (yours | reference),
 // Tab the next view, R reload, P save what the window shows, Esc or Q quit.
 // Dragging orbits the camera; with Shift it moves the light; Home resets.
+//
+// A save of the student's shaders wakes the window at once (SaveWaker): the
+// folder is watched with inotify.
 #include "viewer/glfw_library.hpp"
+#include <poll.h>
+#include <sys/eventfd.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,8 +33,11 @@
 #include <glm/gtx/rotate_vector.hpp>
 #include <iostream>
 #include <memory>
+#include <set>
+#include <thread>
 
 #include "cli_common.hpp"
+#include "grading/save_watch.hpp"
 #include "shadergrade/compare.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
@@ -86,6 +98,72 @@ double milliseconds_since(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
+// The saves of some files of a folder, as they happen. A thread waits on the
+// folder's inotify descriptor and wakes the window's loop with an empty
+// event, so the loop can block in glfwWaitEvents until there is input or a
+// save. GLFW waits on the X connection only, and polling the descriptor from
+// the loop instead (a short timeout of the wait) would still add up to that
+// timeout to each reload and wake an idle window many times a second.
+// Only a file's whole new content is reported (WatchFor::whole_files), so a
+// reload never reads a save half-done and need not wait for the rest of it.
+class SaveWaker {
+ public:
+  SaveWaker(const fs::path& folder, std::set<std::string> names)
+      : watch_(folder, WatchFor::whole_files), names_(std::move(names)) {
+    if (!watch_.ok()) return;
+    stop_ = eventfd(0, EFD_CLOEXEC);
+    if (stop_ >= 0) thread_ = std::thread([this] { wait(); });
+  }
+  ~SaveWaker() {
+    if (thread_.joinable()) {
+      const std::uint64_t one = 1;
+      if (write(stop_, &one, sizeof one) == sizeof one) thread_.join();
+      else thread_.detach();  // cannot happen with an eventfd; never block the exit on it
+    }
+    if (stop_ >= 0) close(stop_);
+  }
+  SaveWaker(const SaveWaker&) = delete;
+  SaveWaker& operator=(const SaveWaker&) = delete;
+
+  // Whether saves wake the loop; if not (no inotify, or the folder went),
+  // the loop must look at the files itself.
+  bool watching() const { return thread_.joinable() && !ended_; }
+  std::string why_not() const {
+    return watch_.ok() ? "the folder is no longer there" : watch_.error();
+  }
+  // Whether a file was saved since the last call.
+  bool take() { return saved_.exchange(false); }
+
+ private:
+  void wait() {
+    std::array<pollfd, 2> waits = {pollfd{watch_.fd(), POLLIN, 0}, pollfd{stop_, POLLIN, 0}};
+    for (;;) {
+      if (poll(waits.data(), waits.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      if (waits[1].revents != 0) return;
+      std::set<std::string> names;
+      const bool ok = watch_.read(names);
+      if (std::any_of(names.begin(), names.end(),
+                      [&](const std::string& name) { return names_.count(name) > 0; })) {
+        saved_ = true;
+        glfw().PostEmptyEvent();
+      }
+      if (!ok || watch_.ended()) break;
+    }
+    ended_ = true;
+    glfw().PostEmptyEvent();  // the loop now looks at the files' times itself
+  }
+
+  SaveWatch watch_;
+  const std::set<std::string> names_;
+  int stop_ = -1;  // an eventfd: written when the window closes
+  std::atomic<bool> saved_{false};
+  std::atomic<bool> ended_{false};
+  std::thread thread_;
+};
+
 class Viewer {
  public:
   Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out,
@@ -116,17 +194,39 @@ class Viewer {
                  "save, Esc quit; drag to orbit, Shift-drag moves the light, Home resets.\n"
               << std::flush;
 
+    // Stopped before GLFW ends: its thread posts GLFW's events.
+    auto saves = std::make_unique<SaveWaker>(
+        student_, std::set<std::string>{task_.vertex_file, task_.fragment_file});
+    bool watching = saves->watching();
+    if (!watching) {
+      std::cerr << "view: warning: cannot watch " << display_path(student_) << " ("
+                << saves->why_not() << "); looking for saves every 0.25 s\n";
+    }
     rebuild();
     while (!glfw().WindowShouldClose(window_)) {
-      glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
-      drag();
-      if (student_changed()) {
+      // Without the watch, the timeout is the pace of looking at the files' times.
+      if (watching) {
+        glfw().WaitEvents();
+      } else {
+        glfw().WaitEventsTimeout(0.25);
+      }
+      const bool moved = drag();
+      const bool saved = saves->take();
+      if (watching && !saves->watching()) {
+        watching = false;
+        std::cerr << "view: warning: " << display_path(student_) << " is no longer watched ("
+                  << saves->why_not() << "); looking for saves every 0.25 s\n";
+      }
+      if (saved || (!watching && student_changed())) {
         reload_noticed_ = std::chrono::steady_clock::now();
         std::cout << "view: reloading " << display_path(student_) << "\n" << std::flush;
         rebuild();
+      } else if (moved) {
+        render();
       }
       if (dirty_) show();
     }
+    saves.reset();
     glfw().DestroyWindow(window_);
     glfw().Terminate();
     return kExitPass;
@@ -190,9 +290,10 @@ class Viewer {
     last_y_ = y;
   }
 
-  // Orbits the camera (or with Shift the light) around the target.
-  void drag() {
-    if (pending_x_ == 0 && pending_y_ == 0) return;
+  // Orbits the camera (or with Shift the light) around the target; true when
+  // it moved, and the view is to be drawn again.
+  bool drag() {
+    if (pending_x_ == 0 && pending_y_ == 0) return false;
     const float yaw = static_cast<float>(pending_x_) * -0.01f;
     const float pitch = static_cast<float>(pending_y_) * -0.01f;
     pending_x_ = pending_y_ = 0;
@@ -213,7 +314,7 @@ class Viewer {
     } else {
       scene_.camera.eye = point;
     }
-    render();
+    return true;
   }
 
   bool student_changed() {
