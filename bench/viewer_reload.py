@@ -174,6 +174,7 @@ def main():
     parser.add_argument("--pause", type=float, default=0.5)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--backend", default="auto")
+    parser.add_argument("--threads", default="2", help="the viewer's threads for FLIP")
     parser.add_argument("--display", default=":%d" % (300 + os.getpid() % 200))
     parser.add_argument("--binary", default="build/bin/shadergrade")
     args = parser.parse_args()
@@ -202,7 +203,8 @@ def main():
                 return 2
             time.sleep(0.05)
         command = [args.binary, "view", args.task, "--sheet", args.sheet, "--student", student,
-                   "--out", os.path.join(work, "out"), "--backend", args.backend, "--frame-times"]
+                   "--out", os.path.join(work, "out"), "--backend", args.backend, "--threads", args.threads,
+                   "--frame-times"]
         if args.scene:
             command += ["--scene", args.scene]
         started = time.monotonic()

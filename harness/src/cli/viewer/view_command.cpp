@@ -12,7 +12,9 @@
 // Dragging orbits the camera; with Shift it moves the light; Home resets.
 //
 // A save of the student's shaders wakes the window at once (SaveWaker): the
-// folder is watched with inotify.
+// folder is watched with inotify, and the frame that follows redraws only
+// what the save changed, the student's render and its comparison; the
+// reference of the view on show is kept until the camera or the light moves.
 #include "viewer/glfw_library.hpp"
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -167,14 +169,16 @@ class SaveWaker {
 class Viewer {
  public:
   Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out,
-         bool frame_times)
+         bool frame_times, int flip_threads)
       : grader_(grader),
         task_(task),
         original_(scene),
         scene_(std::move(scene)),
         student_(std::move(student)),
         out_(std::move(out)),
-        frame_times_(frame_times) {}
+        frame_times_(frame_times) {
+    flip_.threads = flip_threads;
+  }
 
   int run() {
     window_ = open_viewer_window(scene_.width, scene_.height, "shadergrade view", window_image_);
@@ -330,7 +334,7 @@ class Viewer {
     stamp_ =
         modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
     reloaded_ = true;
-    render();
+    render(/*reload=*/true);
   }
 
 
@@ -347,7 +351,12 @@ class Viewer {
     have_last_good_ = !ec;
   }
 
-  void render() {
+  // Draws the view: the student's shaders (read again when `reload`), the
+  // reference where the view moved since it was last drawn, and their
+  // comparison. Between reloads the student's files are taken as they were
+  // at the last one: a version that did not build is not compiled again for
+  // every step of a drag, the last good one is drawn instead.
+  void render(bool reload = false) {
     const auto started = std::chrono::steady_clock::now();
     const PhaseTimes before = grader_.times();
     // And the other way round: glvnd binds an EGL context only while no GLX
@@ -356,48 +365,60 @@ class Viewer {
     // The grader tells a moved view from the sheet's scene by its content:
     // it keeps the mesh and textures, and draws the view's images afresh.
     const SceneSpec& scene = scene_;
-    auto drawn = grader_.render(task_, scene, student_);
-    if (drawn) {
-      keep_as_last_good();
-      compile_error_.clear();
+    Result<Image> drawn = Diagnostics{};
+    if (!reload && !compile_error_.empty() && have_last_good_) {
+      drawn = grader_.render(task_, scene, last_good());
     } else {
-      // Printed once per new error, not again for every step of a drag.
-      const std::string messages = drawn.diagnostics().to_string();
-      if (messages != last_messages_) print_diagnostics(drawn.diagnostics());
-      last_messages_ = messages;
-      const auto& items = drawn.diagnostics().items();
-      compile_error_ = "compile error";
-      if (!items.empty() && items.front().line > 0) {
-        compile_error_ += " (" + fs::path(items.front().file).filename().string() + ":" +
-                          std::to_string(items.front().line) + ")";
+      drawn = grader_.render(task_, scene, student_);
+      if (drawn) {
+        if (reload || !have_last_good_) keep_as_last_good();
+        compile_error_.clear();
+      } else {
+        // Printed once per new error, not again for every step of a drag.
+        const std::string messages = drawn.diagnostics().to_string();
+        if (messages != last_messages_) print_diagnostics(drawn.diagnostics());
+        last_messages_ = messages;
+        const auto& items = drawn.diagnostics().items();
+        compile_error_ = "compile error";
+        if (!items.empty() && items.front().line > 0) {
+          compile_error_ += " (" + fs::path(items.front().file).filename().string() + ":" +
+                            std::to_string(items.front().line) + ")";
+        }
+        if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
       }
-      if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
     }
     const double student_ms = milliseconds_since(started);
     std::string verdict = "nothing to show yet";
     double reference_ms = 0, compare_ms = 0;
     if (drawn) {
       student_image_ = std::move(drawn.value());
+      // A save leaves the reference as it was: it is drawn again only for a
+      // new view. The sheet's own views the grader keeps in memory, a moved
+      // one it draws afresh every time.
       const auto reference_started = std::chrono::steady_clock::now();
-      auto reference = grader_.reference(task_, scene);
-      // A kit has baked references of the scene's own camera only.
-      have_reference_ = reference.ok();
-      if (have_reference_) reference_image_ = *reference->image;
+      std::string view = scene.canonical();
+      if (view != reference_view_) {
+        auto reference = grader_.reference(task_, scene);
+        // A kit has baked references of the scene's own camera only.
+        reference_ = reference ? reference->image : nullptr;
+        reference_view_ = std::move(view);
+      }
+      const bool have_reference = reference_ != nullptr;
       reference_ms = milliseconds_since(reference_started);
       const auto compare_started = std::chrono::steady_clock::now();
-      const Comparison c = have_reference_
-                               ? compare_images(reference_image_, student_image_, task_.tolerance)
-                               : Comparison{};
-      heatmap_ = have_reference_ ? magma_heatmap(c.flip)
-                                 : Image(student_image_.width, student_image_.height, 0.0f);
+      const Comparison c = have_reference ? compare_images(*reference_, student_image_,
+                                                           task_.tolerance, flip_)
+                                          : Comparison{};
+      heatmap_ = have_reference ? magma_heatmap(c.flip)
+                                : Image(student_image_.width, student_image_.height, 0.0f);
       compare_ms = milliseconds_since(compare_started);
-      verdict = !have_reference_ ? "no reference for this view" : c.passed() ? "passes" : "differs";
+      verdict = !have_reference ? "no reference for this view" : c.passed() ? "passes" : "differs";
     }
     title_ =
         "shadergrade view: " + task_.id + " / " + original_.id + " - " +
         (compile_error_.empty() ? verdict : compile_error_ + ", showing the last good version");
     if (compile_error_.empty()) std::cout << "view: rendered; " << verdict << "\n" << std::flush;
-    if (frame_times_ && reloaded_) {
+    if (frame_times_ && reload) {
       const PhaseTimes& after = grader_.times();
       char line[200];
       std::snprintf(line, sizeof line,
@@ -416,15 +437,15 @@ class Viewer {
       case Mode::student:
         return student_image_;
       case Mode::reference:
-        return have_reference_ ? reference_image_ : heatmap_;
+        return reference_ ? *reference_ : heatmap_;
       case Mode::heatmap:
         return heatmap_;
       default:
         split_ = student_image_;
-        if (have_reference_) {
+        if (reference_) {
           for (int y = 0; y < split_.height; ++y) {
             for (int x = split_.width / 2; x < split_.width; ++x) {
-              std::copy_n(reference_image_.pixel(x, y), 3, split_.pixel(x, y));
+              std::copy_n(reference_->pixel(x, y), 3, split_.pixel(x, y));
             }
           }
         }
@@ -477,8 +498,12 @@ class Viewer {
   GLFWwindow* window_ = nullptr;
   WindowImage window_image_;
   Mode mode_ = Mode::student;
-  Image student_image_, reference_image_, heatmap_, split_;
-  bool have_reference_ = false;
+  Image student_image_, heatmap_, split_;
+  // The reference of the view last drawn (null where there is none), and
+  // that view (SceneSpec::canonical).
+  std::shared_ptr<const Image> reference_;
+  std::string reference_view_;
+  FlipOptions flip_;
   bool have_last_good_ = false;
   std::string compile_error_;  // what the title says while the student's files do not build
   std::string last_messages_;
@@ -539,7 +564,7 @@ int run_view(const ViewOptions& opt) {
   Grader grader(sheet.value(), options);
   const TaskSpec* graded_task = grader.sheet().find_task(opt.task);
   Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out,
-                opt.frame_times);
+                opt.frame_times, opt.common.threads);
   return viewer.run();
 }
 
