@@ -1,9 +1,10 @@
 // The viewer's memory while orbiting: what `shadergrade view` does for each
-// camera move (the student's render, the reference's, their comparison),
-// `moves` times around a scene of Sheet 1, printing the process's resident
-// memory and the size of the render cache every 100 moves. With --ids each
-// view gets an id of its own, as the viewer gave them before the caches were
-// keyed by content. Not a test.
+// camera move (the student's render, the reference's, their comparison on
+// the viewer's default two threads, the heat map), `moves` times around a
+// scene of Sheet 1, printing the process's resident memory and the size of
+// the render cache every 100 moves. With --ids each view gets an id of its
+// own, as the viewer gave them before the caches were keyed by content. Not
+// a test.
 //
 //   build/bin/orbit_bench [moves] [--ids]
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <string>
 
 #include "shadergrade/compare.hpp"
+#include "shadergrade/flip.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/spec.hpp"
 
@@ -69,6 +71,8 @@ int main(int argc, char** argv) {
   sg::Grader grader(sheet.value(), options);
   const sg::TaskSpec& task = *grader.sheet().find_task("phong");
   sg::SceneSpec scene = *grader.sheet().find_scene("knot");
+  sg::FlipOptions flip;
+  flip.threads = options.flip_threads;
   const std::string id = scene.id;
   const glm::vec3 eye = scene.camera.eye;
   std::printf("moves  rss_MiB  cache_MiB\n");
@@ -83,7 +87,8 @@ int main(int argc, char** argv) {
                    reference.diagnostics().to_string().c_str());
       return 1;
     }
-    (void)sg::compare_images(*reference->image, *student, task.tolerance);
+    const sg::Comparison c = sg::compare_images(*reference->image, *student, task.tolerance, flip);
+    (void)sg::magma_heatmap(c.flip);
     if (i % 100 == 0) {
       std::printf("%5d  %7.1f  %9.1f\n", i, resident_kib() / 1024.0,
                   static_cast<double>(folder_bytes(cache)) / (1024.0 * 1024.0));
