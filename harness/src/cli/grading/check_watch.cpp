@@ -62,8 +62,8 @@ std::set<std::string> tasks_of_file(const SheetSpec& sheet, const std::string& n
 }
 
 // Reads every pending event of the watch and adds the tasks they touch.
-bool read_events(SaveWatch& watch, const SheetSpec& sheet,
-                 const std::vector<std::string>& selected, std::set<std::string>& changed) {
+bool read_events(SaveWatch& watch, const SheetSpec& sheet, const std::vector<std::string>& selected,
+                 std::set<std::string>& changed) {
   std::set<std::string> names;
   const bool ok = watch.read(names);
   for (const std::string& name : names) {

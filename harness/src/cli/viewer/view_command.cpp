@@ -64,7 +64,8 @@ struct ViewOptions {
   std::string scene;
   std::string student;
   std::string out = "out";
-  bool frame_times = false;  // print when each frame after a reload was shown (bench/)
+  // Print when each frame after a reload was shown (bench/viewer_reload.py).
+  bool frame_times = false;
   MapViewOptions map;  // with --normal-map: the map preview instead of a task
 };
 
@@ -91,8 +92,8 @@ std::int64_t modified_time(const fs::path& file) {
 // Seconds on CLOCK_MONOTONIC, which steady_clock reads on Linux: the clock a
 // benchmark in another process (Python's time.monotonic()) reads too.
 double monotonic_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  const auto now = std::chrono::steady_clock::now().time_since_epoch();
+  return std::chrono::duration<double>(now).count();
 }
 
 double milliseconds_since(std::chrono::steady_clock::time_point since) {
@@ -119,8 +120,11 @@ class SaveWaker {
   ~SaveWaker() {
     if (thread_.joinable()) {
       const std::uint64_t one = 1;
-      if (write(stop_, &one, sizeof one) == sizeof one) thread_.join();
-      else thread_.detach();  // cannot happen with an eventfd; never block the exit on it
+      if (write(stop_, &one, sizeof one) == sizeof one) {
+        thread_.join();
+      } else {
+        thread_.detach();  // cannot happen with an eventfd; never block the exit on it
+      }
     }
     if (stop_ >= 0) close(stop_);
   }
@@ -406,9 +410,9 @@ class Viewer {
       const bool have_reference = reference_ != nullptr;
       reference_ms = milliseconds_since(reference_started);
       const auto compare_started = std::chrono::steady_clock::now();
-      const Comparison c = have_reference ? compare_images(*reference_, student_image_,
-                                                           task_.tolerance, flip_)
-                                          : Comparison{};
+      const Comparison c = have_reference
+                               ? compare_images(*reference_, student_image_, task_.tolerance, flip_)
+                               : Comparison{};
       heatmap_ = have_reference ? magma_heatmap(c.flip)
                                 : Image(student_image_.width, student_image_.height, 0.0f);
       compare_ms = milliseconds_since(compare_started);
@@ -471,8 +475,7 @@ class Viewer {
     // the window, on the clock the benchmark reads, and what it cost.
     if (frame_times_ && reloaded_) {
       std::printf("view: frame at %.6f s, %.1f ms after the reload was noticed; %s\n",
-                  monotonic_seconds(), milliseconds_since(reload_noticed_),
-                  reload_times_.c_str());
+                  monotonic_seconds(), milliseconds_since(reload_noticed_), reload_times_.c_str());
       std::fflush(stdout);
     }
     reloaded_ = false;
