@@ -193,6 +193,24 @@ TEST_P(Viewer, ReloadsASaveRenamedOverTheFileWithItsOldTimeWithoutAnyInput) {
   EXPECT_TRUE(wait_for([&] { return title().find("passes") != std::string::npos; })) << title();
 }
 
+// The student's shader a link to another file of the folder: a save of that
+// file, which names it and not the task's file, is taken too.
+TEST_P(Viewer, ReloadsWhenTheFileALinkLeadsToIsSaved) {
+  ASSERT_TRUE(wait_for([&] { return title().find("differs") != std::string::npos; })) << title();
+  const fs::path folder = student_.path();
+  fs::copy_file(reference1_dir() / "phong.vert", folder / "phong.vert",
+                fs::copy_options::overwrite_existing);
+  // First a version that does not build, so that the title shows the link was read.
+  std::ofstream(folder / "mine.frag") << "#version 330 core\nvoid main() { oops }\n";
+  fs::create_symlink("mine.frag", folder / "phong.frag.link");
+  fs::rename(folder / "phong.frag.link", folder / "phong.frag");
+  ASSERT_TRUE(wait_for([&] { return title().find("compile error") != std::string::npos; }))
+      << title();
+  fs::copy_file(reference1_dir() / "phong.frag", folder / "mine.frag",
+                fs::copy_options::overwrite_existing);
+  EXPECT_TRUE(wait_for([&] { return title().find("passes") != std::string::npos; })) << title();
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Viewer, ::testing::Values("osmesa", "egl"),
                          [](const auto& param) { return param.param; });
 

@@ -35,6 +35,7 @@
 #include <glm/gtx/rotate_vector.hpp>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -139,6 +140,11 @@ class SaveWaker {
   }
   // Whether a file was saved since the last call.
   bool take() { return saved_.exchange(false); }
+  // The files whose saves count from now on.
+  void watch_for(std::set<std::string> names) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    names_ = std::move(names);
+  }
 
  private:
   void wait() {
@@ -151,6 +157,7 @@ class SaveWaker {
       if (waits[1].revents != 0) return;
       std::set<std::string> names;
       const bool ok = watch_.read(names);
+      const std::lock_guard<std::mutex> lock(mutex_);
       if (std::any_of(names.begin(), names.end(),
                       [&](const std::string& name) { return names_.count(name) > 0; })) {
         saved_ = true;
@@ -163,7 +170,8 @@ class SaveWaker {
   }
 
   SaveWatch watch_;
-  const std::set<std::string> names_;
+  std::mutex mutex_;  // guards names_, which the window's loop changes
+  std::set<std::string> names_;
   int stop_ = -1;  // an eventfd: written when the window closes
   std::atomic<bool> saved_{false};
   std::atomic<bool> ended_{false};
@@ -202,13 +210,11 @@ class Viewer {
                  "save, Esc quit; drag to orbit, Shift-drag moves the light, Home resets.\n"
               << std::flush;
 
-    // Stopped before GLFW ends: its thread posts GLFW's events.
-    auto saves = std::make_unique<SaveWaker>(
-        student_, std::set<std::string>{task_.vertex_file, task_.fragment_file});
-    bool watching = saves->watching();
+    saves_ = std::make_unique<SaveWaker>(student_, watched_names());
+    bool watching = saves_->watching();
     if (!watching) {
       std::cerr << "view: warning: cannot watch " << display_path(student_) << " ("
-                << saves->why_not() << "); looking for saves every 0.25 s\n";
+                << saves_->why_not() << "); looking for saves every 0.25 s\n";
     }
     rebuild();
     while (!glfw().WindowShouldClose(window_)) {
@@ -219,11 +225,11 @@ class Viewer {
         glfw().WaitEventsTimeout(0.25);
       }
       const bool moved = drag();
-      const bool saved = saves->take();
-      if (watching && !saves->watching()) {
+      const bool saved = saves_->take();
+      if (watching && !saves_->watching()) {
         watching = false;
         std::cerr << "view: warning: " << display_path(student_) << " is no longer watched ("
-                  << saves->why_not() << "); looking for saves every 0.25 s\n";
+                  << saves_->why_not() << "); looking for saves every 0.25 s\n";
       }
       if (saved || (!watching && student_changed())) {
         reload_noticed_ = std::chrono::steady_clock::now();
@@ -234,7 +240,7 @@ class Viewer {
       }
       if (dirty_) show();
     }
-    saves.reset();
+    saves_.reset();  // before GLFW ends: its thread posts GLFW's events
     glfw().DestroyWindow(window_);
     glfw().Terminate();
     return kExitPass;
@@ -333,10 +339,30 @@ class Viewer {
     return true;
   }
 
+  // The names in the student's folder whose saves change what the task's
+  // shaders read: theirs, and where one is a link to another file of the
+  // folder, that file's too.
+  std::set<std::string> watched_names() const {
+    std::set<std::string> names;
+    std::error_code ec;
+    const fs::path folder = fs::canonical(student_, ec);
+    for (const std::string& file : {task_.vertex_file, task_.fragment_file}) {
+      names.insert(file);
+      std::error_code link_ec;
+      const fs::path target = fs::canonical(student_ / file, link_ec);
+      if (!ec && !link_ec && target.parent_path() == folder) {
+        names.insert(target.filename().string());
+      }
+    }
+    return names;
+  }
+
   // Compiles the student's shaders again; on an error the last good images stay.
   void rebuild() {
     stamp_ =
         modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
+    // A save may have made a shader a link, or another one.
+    if (saves_) saves_->watch_for(watched_names());
     reloaded_ = true;
     render(/*reload=*/true);
   }
@@ -499,6 +525,7 @@ class Viewer {
   SceneSpec scene_;
   fs::path student_, out_;
   GLFWwindow* window_ = nullptr;
+  std::unique_ptr<SaveWaker> saves_;  // while the window is open
   WindowImage window_image_;
   Mode mode_ = Mode::student;
   Image student_image_, heatmap_, split_;
