@@ -10,10 +10,22 @@
 // Keys: 1 yours, 2 reference, 3 heat map, 4 split (yours | reference),
 // Tab the next view, R reload, P save what the window shows, Esc or Q quit.
 // Dragging orbits the camera; with Shift it moves the light; Home resets.
+//
+// A save of the student's shaders wakes the window at once (SaveWaker): the
+// folder is watched with inotify, and the frame that follows redraws only
+// what the save changed, the student's render and its comparison; the
+// reference of the view on show is kept until the camera or the light moves.
 #include "viewer/glfw_library.hpp"
+#include <poll.h>
+#include <sys/eventfd.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,8 +35,12 @@
 #include <glm/gtx/rotate_vector.hpp>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include "cli_common.hpp"
+#include "grading/save_watch.hpp"
 #include "shadergrade/compare.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
@@ -49,6 +65,8 @@ struct ViewOptions {
   std::string scene;
   std::string student;
   std::string out = "out";
+  // Print when each frame after a reload was shown (bench/viewer_reload.py).
+  bool frame_times = false;
   MapViewOptions map;  // with --normal-map: the map preview instead of a task
 };
 
@@ -72,15 +90,107 @@ std::int64_t modified_time(const fs::path& file) {
   return static_cast<std::int64_t>(s.st_mtim.tv_sec) * 1000000000 + s.st_mtim.tv_nsec;
 }
 
+// Seconds on CLOCK_MONOTONIC, which steady_clock reads on Linux: the clock a
+// benchmark in another process (Python's time.monotonic()) reads too.
+double monotonic_seconds() {
+  const auto now = std::chrono::steady_clock::now().time_since_epoch();
+  return std::chrono::duration<double>(now).count();
+}
+
+double milliseconds_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+// The saves of some files of a folder, as they happen. A thread waits on the
+// folder's inotify descriptor and wakes the window's loop with an empty
+// event, so the loop can block in glfwWaitEvents until there is input or a
+// save. GLFW waits on the X connection only, and polling the descriptor from
+// the loop instead (a short timeout of the wait) would still add up to that
+// timeout to each reload and wake an idle window many times a second.
+// Only a file's whole new content is reported (WatchFor::whole_files), so a
+// reload never reads a save half-done and need not wait for the rest of it.
+class SaveWaker {
+ public:
+  SaveWaker(const fs::path& folder, std::set<std::string> names)
+      : watch_(folder, WatchFor::whole_files), names_(std::move(names)) {
+    if (!watch_.ok()) return;
+    stop_ = eventfd(0, EFD_CLOEXEC);
+    if (stop_ >= 0) thread_ = std::thread([this] { wait(); });
+  }
+  ~SaveWaker() {
+    if (thread_.joinable()) {
+      const std::uint64_t one = 1;
+      if (write(stop_, &one, sizeof one) == sizeof one) {
+        thread_.join();
+      } else {
+        thread_.detach();  // cannot happen with an eventfd; never block the exit on it
+      }
+    }
+    if (stop_ >= 0) close(stop_);
+  }
+  SaveWaker(const SaveWaker&) = delete;
+  SaveWaker& operator=(const SaveWaker&) = delete;
+
+  // Whether saves wake the loop; if not (no inotify, or the folder went),
+  // the loop must look at the files itself.
+  bool watching() const { return thread_.joinable() && !ended_; }
+  std::string why_not() const {
+    return watch_.ok() ? "the folder is no longer there" : watch_.error();
+  }
+  // Whether a file was saved since the last call.
+  bool take() { return saved_.exchange(false); }
+  // The files whose saves count from now on.
+  void watch_for(std::set<std::string> names) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    names_ = std::move(names);
+  }
+
+ private:
+  void wait() {
+    std::array<pollfd, 2> waits = {pollfd{watch_.fd(), POLLIN, 0}, pollfd{stop_, POLLIN, 0}};
+    for (;;) {
+      if (poll(waits.data(), waits.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      if (waits[1].revents != 0) return;
+      std::set<std::string> names;
+      const bool ok = watch_.read(names);
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (std::any_of(names.begin(), names.end(),
+                      [&](const std::string& name) { return names_.count(name) > 0; })) {
+        saved_ = true;
+        glfw().PostEmptyEvent();
+      }
+      if (!ok || watch_.ended()) break;
+    }
+    ended_ = true;
+    glfw().PostEmptyEvent();  // the loop now looks at the files' times itself
+  }
+
+  SaveWatch watch_;
+  std::mutex mutex_;  // guards names_, which the window's loop changes
+  std::set<std::string> names_;
+  int stop_ = -1;  // an eventfd: written when the window closes
+  std::atomic<bool> saved_{false};
+  std::atomic<bool> ended_{false};
+  std::thread thread_;
+};
+
 class Viewer {
  public:
-  Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out)
+  Viewer(Grader& grader, const TaskSpec& task, SceneSpec scene, fs::path student, fs::path out,
+         bool frame_times, int flip_threads)
       : grader_(grader),
         task_(task),
         original_(scene),
         scene_(std::move(scene)),
         student_(std::move(student)),
-        out_(std::move(out)) {}
+        out_(std::move(out)),
+        frame_times_(frame_times) {
+    flip_.threads = flip_threads;
+  }
 
   int run() {
     window_ = open_viewer_window(scene_.width, scene_.height, "shadergrade view", window_image_);
@@ -100,16 +210,37 @@ class Viewer {
                  "save, Esc quit; drag to orbit, Shift-drag moves the light, Home resets.\n"
               << std::flush;
 
+    saves_ = std::make_unique<SaveWaker>(student_, watched_names());
+    bool watching = saves_->watching();
+    if (!watching) {
+      std::cerr << "view: warning: cannot watch " << display_path(student_) << " ("
+                << saves_->why_not() << "); looking for saves every 0.25 s\n";
+    }
     rebuild();
     while (!glfw().WindowShouldClose(window_)) {
-      glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
-      drag();
-      if (student_changed()) {
+      // Without the watch, the timeout is the pace of looking at the files' times.
+      if (watching) {
+        glfw().WaitEvents();
+      } else {
+        glfw().WaitEventsTimeout(0.25);
+      }
+      const bool moved = drag();
+      const bool saved = saves_->take();
+      if (watching && !saves_->watching()) {
+        watching = false;
+        std::cerr << "view: warning: " << display_path(student_) << " is no longer watched ("
+                  << saves_->why_not() << "); looking for saves every 0.25 s\n";
+      }
+      if (saved || (!watching && student_changed())) {
+        reload_noticed_ = std::chrono::steady_clock::now();
         std::cout << "view: reloading " << display_path(student_) << "\n" << std::flush;
         rebuild();
+      } else if (moved) {
+        render();
       }
       if (dirty_) show();
     }
+    saves_.reset();  // before GLFW ends: its thread posts GLFW's events
     glfw().DestroyWindow(window_);
     glfw().Terminate();
     return kExitPass;
@@ -134,6 +265,7 @@ class Viewer {
         mode_ = static_cast<Mode>((static_cast<int>(mode_) + 1) % 4);
         break;
       case GLFW_KEY_R:
+        reload_noticed_ = std::chrono::steady_clock::now();
         rebuild();
         break;
       case GLFW_KEY_HOME:
@@ -172,9 +304,10 @@ class Viewer {
     last_y_ = y;
   }
 
-  // Orbits the camera (or with Shift the light) around the target.
-  void drag() {
-    if (pending_x_ == 0 && pending_y_ == 0) return;
+  // Orbits the camera (or with Shift the light) around the target; true when
+  // it moved, and the view is to be drawn again.
+  bool drag() {
+    if (pending_x_ == 0 && pending_y_ == 0) return false;
     const float yaw = static_cast<float>(pending_x_) * -0.01f;
     const float pitch = static_cast<float>(pending_y_) * -0.01f;
     pending_x_ = pending_y_ = 0;
@@ -195,7 +328,7 @@ class Viewer {
     } else {
       scene_.camera.eye = point;
     }
-    render();
+    return true;
   }
 
   bool student_changed() {
@@ -206,11 +339,32 @@ class Viewer {
     return true;
   }
 
+  // The names in the student's folder whose saves change what the task's
+  // shaders read: theirs, and where one is a link to another file of the
+  // folder, that file's too.
+  std::set<std::string> watched_names() const {
+    std::set<std::string> names;
+    std::error_code ec;
+    const fs::path folder = fs::canonical(student_, ec);
+    for (const std::string& file : {task_.vertex_file, task_.fragment_file}) {
+      names.insert(file);
+      std::error_code link_ec;
+      const fs::path target = fs::canonical(student_ / file, link_ec);
+      if (!ec && !link_ec && target.parent_path() == folder) {
+        names.insert(target.filename().string());
+      }
+    }
+    return names;
+  }
+
   // Compiles the student's shaders again; on an error the last good images stay.
   void rebuild() {
     stamp_ =
         modified_time(student_ / task_.vertex_file) + modified_time(student_ / task_.fragment_file);
-    render();
+    // A save may have made a shader a link, or another one.
+    if (saves_) saves_->watch_for(watched_names());
+    reloaded_ = true;
+    render(/*reload=*/true);
   }
 
 
@@ -227,48 +381,84 @@ class Viewer {
     have_last_good_ = !ec;
   }
 
-  void render() {
+  // Draws the view: the student's shaders (read again when `reload`), the
+  // reference where the view moved since it was last drawn, and their
+  // comparison. Between reloads the student's files are taken as they were
+  // at the last one: a version that did not build is not compiled again for
+  // every step of a drag, the last good one is drawn instead.
+  void render(bool reload = false) {
+    const auto started = std::chrono::steady_clock::now();
+    const PhaseTimes before = grader_.times();
     // And the other way round: glvnd binds an EGL context only while no GLX
     // context is current, so the window's is released before the grader draws.
     glfw().MakeContextCurrent(nullptr);
     // The grader tells a moved view from the sheet's scene by its content:
     // it keeps the mesh and textures, and draws the view's images afresh.
     const SceneSpec& scene = scene_;
-    auto drawn = grader_.render(task_, scene, student_);
-    if (drawn) {
-      keep_as_last_good();
-      compile_error_.clear();
+    Result<Image> drawn = Diagnostics{};
+    if (!reload && !compile_error_.empty() && have_last_good_) {
+      drawn = grader_.render(task_, scene, last_good());
     } else {
-      // Printed once per new error, not again for every step of a drag.
-      const std::string messages = drawn.diagnostics().to_string();
-      if (messages != last_messages_) print_diagnostics(drawn.diagnostics());
-      last_messages_ = messages;
-      const auto& items = drawn.diagnostics().items();
-      compile_error_ = "compile error";
-      if (!items.empty() && items.front().line > 0) {
-        compile_error_ += " (" + fs::path(items.front().file).filename().string() + ":" +
-                          std::to_string(items.front().line) + ")";
+      drawn = grader_.render(task_, scene, student_);
+      if (drawn) {
+        if (reload || !have_last_good_) keep_as_last_good();
+        compile_error_.clear();
+      } else {
+        // Printed once per new error, not again for every step of a drag.
+        const std::string messages = drawn.diagnostics().to_string();
+        if (messages != last_messages_) print_diagnostics(drawn.diagnostics());
+        last_messages_ = messages;
+        const auto& items = drawn.diagnostics().items();
+        compile_error_ = "compile error";
+        if (!items.empty() && items.front().line > 0) {
+          compile_error_ += " (" + fs::path(items.front().file).filename().string() + ":" +
+                            std::to_string(items.front().line) + ")";
+        }
+        if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
       }
-      if (have_last_good_) drawn = grader_.render(task_, scene, last_good());
     }
+    const double student_ms = milliseconds_since(started);
     std::string verdict = "nothing to show yet";
+    double reference_ms = 0, compare_ms = 0;
     if (drawn) {
       student_image_ = std::move(drawn.value());
-      auto reference = grader_.reference(task_, scene);
-      // A kit has baked references of the scene's own camera only.
-      have_reference_ = reference.ok();
-      if (have_reference_) reference_image_ = *reference->image;
-      const Comparison c = have_reference_
-                               ? compare_images(reference_image_, student_image_, task_.tolerance)
+      // A save leaves the reference as it was: it is drawn again only for a
+      // new view. The sheet's own views the grader keeps in memory, a moved
+      // one it draws afresh every time.
+      const auto reference_started = std::chrono::steady_clock::now();
+      std::string view = scene.canonical();
+      if (view != reference_view_) {
+        auto reference = grader_.reference(task_, scene);
+        // A kit has baked references of the scene's own camera only.
+        reference_ = reference ? reference->image : nullptr;
+        reference_view_ = std::move(view);
+      }
+      const bool have_reference = reference_ != nullptr;
+      reference_ms = milliseconds_since(reference_started);
+      const auto compare_started = std::chrono::steady_clock::now();
+      const Comparison c = have_reference
+                               ? compare_images(*reference_, student_image_, task_.tolerance, flip_)
                                : Comparison{};
-      heatmap_ = have_reference_ ? magma_heatmap(c.flip)
-                                 : Image(student_image_.width, student_image_.height, 0.0f);
-      verdict = !have_reference_ ? "no reference for this view" : c.passed() ? "passes" : "differs";
+      heatmap_ = have_reference ? magma_heatmap(c.flip)
+                                : Image(student_image_.width, student_image_.height, 0.0f);
+      compare_ms = milliseconds_since(compare_started);
+      verdict = !have_reference ? "no reference for this view" : c.passed() ? "passes" : "differs";
     }
     title_ =
         "shadergrade view: " + task_.id + " / " + original_.id + " - " +
         (compile_error_.empty() ? verdict : compile_error_ + ", showing the last good version");
     if (compile_error_.empty()) std::cout << "view: rendered; " << verdict << "\n" << std::flush;
+    if (frame_times_ && reload) {
+      const PhaseTimes& after = grader_.times();
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "student %.1f ms (validate %.1f, compile %.1f, draw %.1f), reference %.1f ms, "
+                    "compare %.1f ms",
+                    student_ms, 1000 * (after.validate - before.validate),
+                    1000 * (after.compile - before.compile), 1000 * (after.render - before.render),
+                    reference_ms, compare_ms);
+      reload_times_ = line;
+    }
     dirty_ = true;
   }
 
@@ -277,15 +467,15 @@ class Viewer {
       case Mode::student:
         return student_image_;
       case Mode::reference:
-        return have_reference_ ? reference_image_ : heatmap_;
+        return reference_ ? *reference_ : heatmap_;
       case Mode::heatmap:
         return heatmap_;
       default:
         split_ = student_image_;
-        if (have_reference_) {
+        if (reference_) {
           for (int y = 0; y < split_.height; ++y) {
             for (int x = split_.width / 2; x < split_.width; ++x) {
-              std::copy_n(reference_image_.pixel(x, y), 3, split_.pixel(x, y));
+              std::copy_n(reference_->pixel(x, y), 3, split_.pixel(x, y));
             }
           }
         }
@@ -307,6 +497,14 @@ class Viewer {
     window_image_.present(shown(), width, height);
     if (pending_screenshot_) save_screenshot(width, height);
     glfw().SwapBuffers(window_);
+    // For bench/viewer_reload.py: when the frame after a save was handed to
+    // the window, on the clock the benchmark reads, and what it cost.
+    if (frame_times_ && reloaded_) {
+      std::printf("view: frame at %.6f s, %.1f ms after the reload was noticed; %s\n",
+                  monotonic_seconds(), milliseconds_since(reload_noticed_), reload_times_.c_str());
+      std::fflush(stdout);
+    }
+    reloaded_ = false;
   }
 
   // What the window shows, read back from its back buffer.
@@ -327,10 +525,15 @@ class Viewer {
   SceneSpec scene_;
   fs::path student_, out_;
   GLFWwindow* window_ = nullptr;
+  std::unique_ptr<SaveWaker> saves_;  // while the window is open
   WindowImage window_image_;
   Mode mode_ = Mode::student;
-  Image student_image_, reference_image_, heatmap_, split_;
-  bool have_reference_ = false;
+  Image student_image_, heatmap_, split_;
+  // The reference of the view last drawn (null where there is none), and
+  // that view (SceneSpec::canonical).
+  std::shared_ptr<const Image> reference_;
+  std::string reference_view_;
+  FlipOptions flip_;
   bool have_last_good_ = false;
   std::string compile_error_;  // what the title says while the student's files do not build
   std::string last_messages_;
@@ -342,6 +545,10 @@ class Viewer {
   double last_x_ = 0, last_y_ = 0;
   double pending_x_ = 0, pending_y_ = 0;
   std::int64_t stamp_ = 0;
+  const bool frame_times_;
+  bool reloaded_ = false;  // the student's files were read again since the last frame
+  std::chrono::steady_clock::time_point reload_noticed_ = std::chrono::steady_clock::now();
+  std::string reload_times_;  // what the last reload's render cost, with --frame-times
 };
 
 int run_view(const ViewOptions& opt) {
@@ -386,7 +593,8 @@ int run_view(const ViewOptions& opt) {
   options.cache_dir = fs::path(opt.out) / ".cache";
   Grader grader(sheet.value(), options);
   const TaskSpec* graded_task = grader.sheet().find_task(opt.task);
-  Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out);
+  Viewer viewer(grader, *graded_task, *grader.sheet().find_scene(scene_id), student, opt.out,
+                opt.frame_times, opt.common.threads);
   return viewer.run();
 }
 
@@ -421,6 +629,9 @@ Command add_view_command(CLI::App& app) {
   cmd->add_option("--scene", opt->scene, "the scene (default: the task's first)");
   cmd->add_option("--student", opt->student, "the student's folder (default: the sheet's)");
   cmd->add_option("--out", opt->out, "folder for screenshots and the cache")->capture_default_str();
+  cmd->add_flag("--frame-times", opt->frame_times,
+                "print when each frame after a reload is shown (CLOCK_MONOTONIC)")
+      ->group("");  // for bench/viewer_reload.py: not in --help
   return {cmd, [opt] { return run_view(*opt); }};
 }
 
