@@ -188,6 +188,11 @@ std::unique_ptr<Backend> make_fake_backend(std::shared_ptr<FakeBackendCounts> co
 Result<std::unique_ptr<Backend>> create_osmesa_backend(const BackendOptions& options = {});
 Result<std::unique_ptr<Backend>> create_egl_backend(const BackendOptions& options = {});
 
+// Opens the library of the backend named ("osmesa" or "egl") without making
+// a context: a server that forks a child per check does this once, so that
+// no child loads libOSMesa and libLLVM and relocates them again (some 40 ms).
+void load_backend_library(const std::string& name);
+
 // Releases the headless EGL context current on this thread, if any: glvnd
 // binds a window's GLX context (the viewer's) only while no EGL context is
 // current. Does nothing, and loads no EGL, when no EGL context was made.

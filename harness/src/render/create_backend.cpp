@@ -44,6 +44,11 @@ Result<std::unique_ptr<Backend>> create_egl_backend(const BackendOptions& option
   return on(options, render::create_egl_context);
 }
 
+void load_backend_library(const std::string& name) {
+  if (name == "osmesa") render::load_osmesa_library();
+  if (name == "egl") render::load_egl_library();
+}
+
 Result<std::unique_ptr<Backend>> create_backend(const BackendOptions& options) {
   if (options.backend == "osmesa") return create_osmesa_backend(options);
   if (options.backend == "egl") return create_egl_backend(options);

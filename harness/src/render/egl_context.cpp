@@ -219,6 +219,8 @@ bool egl_context_made = false;
 
 }  // namespace
 
+void load_egl_library() { (void)egl(); }
+
 Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& request) {
   const char* environment_driver = std::getenv("GALLIUM_DRIVER");
   const std::string driver = !request.gallium_driver.empty()

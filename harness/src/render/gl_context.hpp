@@ -55,6 +55,11 @@ class GlContext {
 Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextRequest& request);
 Result<std::unique_ptr<GlContext>> create_egl_context(const ContextRequest& request);
 
+// Open the API's library (once; the first context would) without making a
+// context. Nothing where this build has no such backend.
+void load_osmesa_library();
+void load_egl_library();
+
 // Whether this build has the OSMesa backend (libOSMesa was found by CMake).
 bool osmesa_built();
 

@@ -141,7 +141,11 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextRequest& r
   return result;
 }
 
+void load_osmesa_library() { (void)osmesa(); }
+
 #else  // no OSMesa in this build
+
+void load_osmesa_library() {}
 
 bool osmesa_built() { return false; }
 

@@ -16,6 +16,7 @@
 
 #include "grading/check_command.hpp"
 #include "shadergrade/batch.hpp"
+#include "shadergrade/render.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/supervise.hpp"
 
@@ -71,6 +72,7 @@ int serve_checks(Grader& grader, const CheckRun& defaults) {
     return kExitSetup;
   }
   grader.assume_backend(*backend);
+  load_backend_library(backend->name);
   grader.preload_references();
   // Made once here, the children forked below find glslang's built-in
   // declarations made for the versions the sheet's shaders use.
