@@ -335,6 +335,8 @@ class Grader {
   Diagnostics backend_error_;
   bool backend_tried_ = false;
   std::map<std::string, std::unique_ptr<PreparedScene>> scenes_;
+  // By the texture settings and the images they are made of; made on first use.
+  std::map<std::string, std::unique_ptr<DerivedTextures>> derived_;
   std::map<std::string, ReferenceImage> images_;  // references and mistakes, by Solution::memo
   std::map<std::string, ProgramId> solution_programs_;  // by task and shader folder
   std::map<std::string, ProgramId> pass_programs_;      // by pass name

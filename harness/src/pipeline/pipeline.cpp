@@ -139,8 +139,9 @@ struct Grader::PreparedScene {
   // Of every asset's bytes, the contract and the texture recipes; a scene's
   // content hash adds its own text (content_hash_of).
   std::uint64_t asset_hash = 0;
-  // By TextureSettings::canonical(); made on first use.
-  mutable std::map<std::string, std::unique_ptr<DerivedTextures>> derived;
+  // Which images these are (images_key): scenes that differ only in their
+  // mesh share the textures made of them (Grader::derived).
+  std::string images_key;
 };
 
 Grader::Grader(SheetSpec sheet, GraderOptions options)
@@ -236,11 +237,11 @@ std::vector<const SceneSpec*> Grader::scenes_of(const TaskSpec& task) const {
   return out;
 }
 
-// What a scene's mesh and images are made from, by path: the key of what
-// prepare() loads. Two scenes that differ only in camera, light or material
-// (the viewer's every move) share it.
-std::string asset_key(const SceneSpec& scene, const Contract& contract) {
-  std::string key = scene.mesh.canonical() + '\n' + scene.mesh.obj.string() + '\n';
+namespace {
+
+// What a scene's images are made from, by path.
+std::string images_key(const SceneSpec& scene, const Contract& contract) {
+  std::string key;
   for (const ImageSlot& slot : contract.images) {
     auto given = scene.images.find(slot.id);
     key += slot.id + '=' +
@@ -251,6 +252,16 @@ std::string asset_key(const SceneSpec& scene, const Contract& contract) {
   }
   return key;
 }
+
+// What a scene's mesh and images are made from, by path: the key of what
+// prepare() loads. Two scenes that differ only in camera, light or material
+// (the viewer's every move) share it.
+std::string asset_key(const SceneSpec& scene, const Contract& contract) {
+  return scene.mesh.canonical() + '\n' + scene.mesh.obj.string() + '\n' +
+         images_key(scene, contract);
+}
+
+}  // namespace
 
 Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
   const std::string key = asset_key(scene, sheet_.contract);
@@ -324,6 +335,7 @@ Result<const Grader::PreparedScene*> Grader::prepare(const SceneSpec& scene) {
   for (const PassSpec& pass : sheet_.contract.passes)
     hash_input += file_bytes(pass.vertex_file) + '\n' + file_bytes(pass.fragment_file);
   prepared->asset_hash = content_hash(hash_input);
+  prepared->images_key = images_key(scene, sheet_.contract);
   const PreparedScene* result = prepared.get();
   scenes_[key] = std::move(prepared);
   return result;
@@ -365,7 +377,7 @@ Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
 
 const Grader::DerivedTextures& Grader::derived(const PreparedScene& scene,
                                                const TextureSettings& settings) {
-  auto& slot = scene.derived[settings.canonical()];
+  auto& slot = derived_[settings.canonical() + '\n' + scene.images_key];
   if (slot) return *slot;
   slot = std::make_unique<DerivedTextures>();
   slot->textures = make_textures(settings, scene.images);
