@@ -1,5 +1,6 @@
 // `shadergrade compare`: FLIP and the position-tolerant mask on two image files.
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -26,8 +27,12 @@ struct CompareOptions {
 };
 
 int run_compare(const CompareOptions& opt) {
+  // The two files are decoded at once, the second on a thread of its own:
+  // decoding a pair takes about as long as comparing it.
+  auto decoding = std::async(opt.threads > 1 ? std::launch::async : std::launch::deferred,
+                             [&] { return read_image(opt.test); });
   auto reference = read_image(opt.reference);
-  auto test = read_image(opt.test);
+  auto test = decoding.get();
   if (!reference || !test) {
     print_diagnostics(reference.diagnostics());
     print_diagnostics(test.diagnostics());
