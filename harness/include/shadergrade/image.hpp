@@ -79,6 +79,17 @@ void clamp_to_unit(Image& image);
 // Rounds every channel to the nearest multiple of 1/255 (what an 8-bit target stores).
 void quantize_to_8bit(Image& image);
 
+// The 8-bit level nearest to `v` clamped to [0, 1] (NaN to 0), halves up:
+// std::lround(v * 255) exactly, in a form that vectorises.
+inline std::uint8_t nearest_8bit_level(float v) {
+  const float x = (v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f) * 255.0f;
+  // floor(x + 0.5) is std::round for x >= 0 except just below 0.5, where
+  // the addition rounds up; the fix-up keeps it exact (r - 0.5 is exact).
+  int r = static_cast<int>(x + 0.5f);
+  if (x < static_cast<float>(r) - 0.5f) r -= 1;
+  return static_cast<std::uint8_t>(r);
+}
+
 // Places images side by side, left to right, with `gap` pixels of `gap_value`
 // between them; images of different heights are top-aligned.
 Image side_by_side(const std::vector<const Image*>& images, int gap = 4, float gap_value = 1.0f);

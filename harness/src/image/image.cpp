@@ -219,16 +219,8 @@ void clamp_to_unit(Image& image) {
 }
 
 void quantize_to_8bit(Image& image) {
-  // An 8-bit target cannot hold values outside [0, 1] either, so clamp first.
-  // floor(x + 0.5) is std::round for x >= 0 except just below 0.5, where
-  // the addition rounds up; the fix-up keeps it exact, and the loop, unlike
-  // one calling std::round, vectorises.
-  for (float& v : image.pixels) {
-    const float x = clamp_unit(v) * 255.0f;
-    float r = static_cast<float>(static_cast<int>(x + 0.5f));
-    if (x < r - 0.5f) r -= 1.0f;  // r - 0.5 is exact; r - x might not be
-    v = r / 255.0f;
-  }
+  // Clamped first: an 8-bit target cannot hold values outside [0, 1] either.
+  for (float& v : image.pixels) v = static_cast<float>(nearest_8bit_level(v)) / 255.0f;
 }
 
 Image side_by_side(const std::vector<const Image*>& images, int gap, float gap_value) {

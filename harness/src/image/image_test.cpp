@@ -352,7 +352,10 @@ TEST(ImageHelpers, QuantizeTo8BitRoundsLikeStdRound) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     const float clamped = std::min(std::max(values[i], 0.0f), 1.0f);
     ASSERT_EQ(im.pixels[i], std::round(clamped * 255.0f) / 255.0f) << values[i];
+    // The level itself, as the render cache stores it.
+    ASSERT_EQ(nearest_8bit_level(values[i]), std::lround(clamped * 255.0f)) << values[i];
   }
+  EXPECT_EQ(nearest_8bit_level(std::nanf("")), 0);
 }
 
 TEST(ImageHelpers, SideBySidePlacesImagesWithGaps) {

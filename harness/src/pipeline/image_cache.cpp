@@ -39,10 +39,8 @@ bool write_cached_image(const Image& image, const fs::path& path, CacheFormat fo
         .empty();
   }
   std::string bytes(image.pixels.size(), '\0');
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    const float v = std::clamp(image.pixels[i], 0.0f, 1.0f);
-    bytes[i] = static_cast<char>(static_cast<std::uint8_t>(std::lround(v * 255.0f)));
-  }
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    bytes[i] = static_cast<char>(nearest_8bit_level(image.pixels[i]));
   return write_file_atomically(path,
                                {std::string_view(kByteMagic, sizeof kByteMagic), header, bytes})
       .empty();
