@@ -159,6 +159,20 @@ TEST_F(MapViewer, OrbitsMovesTheLightSwitchesModelsAndReloads) {
   const float ratio = static_cast<float>(displaced) / static_cast<float>(covered(shrunk));
   EXPECT_GT(ratio, 1.4f);
   EXPECT_LT(ratio, 2.0f);
+
+  // Saved as editors do, written aside and renamed over the old file, and
+  // with the old file's time: only the folder's watch can see it, not the
+  // times. The map back at full height, the sphere grows again.
+  const fs::path aside = dir_.path() / "displacement-new.png";
+  ASSERT_FALSE(write_image(Image(16, 16, 1.0f), aside, 16).has_errors());
+  fs::last_write_time(aside, fs::last_write_time(displacement()));
+  fs::rename(aside, displacement());
+  Image grown;
+  EXPECT_TRUE(wait_until([&] {
+    grown = screenshot("sphere");
+    return covered(grown) > covered(shrunk) * 12 / 10;
+  })) << covered(grown)
+      << " of " << covered(shrunk);
 }
 
 }  // namespace

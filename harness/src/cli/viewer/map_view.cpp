@@ -16,11 +16,14 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "shadergrade/image.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/preview.hpp"
 #include "tools/normal_map_input.hpp"
+#include "viewer/save_waker.hpp"
 #include "viewer/window_image.hpp"
 
 namespace sg::cli {
@@ -92,15 +95,44 @@ class MapViewer {
                  "drag to orbit, Shift-drag (or right-drag) moves the light.\n"
               << std::flush;
     render();
+    // Each map's folder is watched, so a save is taken at once (as in `view
+    // TASK`); where one cannot be, the maps' times are looked at every 0.25 s.
+    std::vector<std::unique_ptr<SaveWaker>> wakers;
+    for (const std::string& file : {options_.normal_map, options_.displacement}) {
+      if (file.empty()) continue;
+      const fs::path path(file);
+      const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+      wakers.push_back(std::make_unique<SaveWaker>(folder, std::set{path.filename().string()}));
+    }
+    auto all_watching = [&] {
+      return std::all_of(wakers.begin(), wakers.end(), [](const auto& w) { return w->watching(); });
+    };
+    bool watching = all_watching();
+    if (!watching) {
+      std::cerr << "view: warning: the maps' folder cannot be watched; looking for saves every "
+                   "0.25 s\n";
+    }
     while (!glfw().WindowShouldClose(window_)) {
-      glfw().WaitEventsTimeout(0.25);  // also the pace of the file watch
+      if (watching) {
+        glfw().WaitEvents();
+      } else {
+        glfw().WaitEventsTimeout(0.25);
+      }
       drag();
-      if (maps_changed()) {
+      bool saved = false;
+      for (auto& waker : wakers) saved = waker->take() || saved;
+      if (watching && !all_watching()) {
+        watching = false;
+        std::cerr << "view: warning: the maps' folder is no longer watched; looking for saves "
+                     "every 0.25 s\n";
+      }
+      if (saved || (!watching && maps_changed())) {
         std::cout << "view: reloading " << options_.normal_map << "\n" << std::flush;
         if (load_maps()) render();
       }
       if (dirty_) show();
     }
+    wakers.clear();  // before GLFW ends: their threads post GLFW's events
     glfw().DestroyWindow(window_);
     glfw().Terminate();
     return kExitPass;

@@ -16,15 +16,9 @@
 // what the save changed, the student's render and its comparison; the
 // reference of the view on show is kept until the camera or the light moves.
 #include "viewer/glfw_library.hpp"
-#include <poll.h>
-#include <sys/eventfd.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,18 +29,16 @@
 #include <glm/gtx/rotate_vector.hpp>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <set>
-#include <thread>
 
 #include "cli_common.hpp"
-#include "grading/save_watch.hpp"
 #include "shadergrade/compare.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
 #include "shadergrade/spec.hpp"
 #include "shadergrade/text.hpp"
 #include "viewer/map_view.hpp"
+#include "viewer/save_waker.hpp"
 #include "viewer/window_image.hpp"
 
 namespace sg::cli {
@@ -101,82 +93,6 @@ double milliseconds_since(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
       .count();
 }
-
-// The saves of some files of a folder, as they happen. A thread waits on the
-// folder's inotify descriptor and wakes the window's loop with an empty
-// event, so the loop can block in glfwWaitEvents until there is input or a
-// save. GLFW waits on the X connection only, and polling the descriptor from
-// the loop instead (a short timeout of the wait) would still add up to that
-// timeout to each reload and wake an idle window many times a second.
-// Only a file's whole new content is reported (WatchFor::whole_files), so a
-// reload never reads a save half-done and need not wait for the rest of it.
-class SaveWaker {
- public:
-  SaveWaker(const fs::path& folder, std::set<std::string> names)
-      : watch_(folder, WatchFor::whole_files), names_(std::move(names)) {
-    if (!watch_.ok()) return;
-    stop_ = eventfd(0, EFD_CLOEXEC);
-    if (stop_ >= 0) thread_ = std::thread([this] { wait(); });
-  }
-  ~SaveWaker() {
-    if (thread_.joinable()) {
-      const std::uint64_t one = 1;
-      if (write(stop_, &one, sizeof one) == sizeof one) {
-        thread_.join();
-      } else {
-        thread_.detach();  // cannot happen with an eventfd; never block the exit on it
-      }
-    }
-    if (stop_ >= 0) close(stop_);
-  }
-  SaveWaker(const SaveWaker&) = delete;
-  SaveWaker& operator=(const SaveWaker&) = delete;
-
-  // Whether saves wake the loop; if not (no inotify, or the folder went),
-  // the loop must look at the files itself.
-  bool watching() const { return thread_.joinable() && !ended_; }
-  std::string why_not() const {
-    return watch_.ok() ? "the folder is no longer there" : watch_.error();
-  }
-  // Whether a file was saved since the last call.
-  bool take() { return saved_.exchange(false); }
-  // The files whose saves count from now on.
-  void watch_for(std::set<std::string> names) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    names_ = std::move(names);
-  }
-
- private:
-  void wait() {
-    std::array<pollfd, 2> waits = {pollfd{watch_.fd(), POLLIN, 0}, pollfd{stop_, POLLIN, 0}};
-    for (;;) {
-      if (poll(waits.data(), waits.size(), -1) < 0) {
-        if (errno == EINTR) continue;
-        break;
-      }
-      if (waits[1].revents != 0) return;
-      std::set<std::string> names;
-      const bool ok = watch_.read(names);
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (std::any_of(names.begin(), names.end(),
-                      [&](const std::string& name) { return names_.count(name) > 0; })) {
-        saved_ = true;
-        glfw().PostEmptyEvent();
-      }
-      if (!ok || watch_.ended()) break;
-    }
-    ended_ = true;
-    glfw().PostEmptyEvent();  // the loop now looks at the files' times itself
-  }
-
-  SaveWatch watch_;
-  std::mutex mutex_;  // guards names_, which the window's loop changes
-  std::set<std::string> names_;
-  int stop_ = -1;  // an eventfd: written when the window closes
-  std::atomic<bool> saved_{false};
-  std::atomic<bool> ended_{false};
-  std::thread thread_;
-};
 
 class Viewer {
  public:
