@@ -110,9 +110,10 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
 // server before it forks. Safe to call from any thread, and again.
 void warm_up_validation(const std::string& shader_text);
 
-// The version of `text`'s #version line as "NNN" or "NNN profile", or
-// nothing: the first line that is neither blank nor a line comment, where it
-// is a plain "#version NNN [core|compatibility|es]".
+// The version of `text`'s #version directive as "NNN" or "NNN profile", or
+// nothing: the directive the validation finds first in the file (after
+// blanks and comments), where it is a plain "#version NNN
+// [core|compatibility|es]".
 std::optional<std::string> plain_version_line(std::string_view text);
 
 // Compiles a single stage and links it as a program of that stage alone, as

@@ -345,34 +345,15 @@ ValidationResult validate_program(const ShaderSource& vertex, const ShaderSource
 
 std::optional<std::string> plain_version_line(std::string_view text) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a byte-order mark
-  while (!text.empty()) {
-    const std::size_t end = std::min(text.find('\n'), text.size());
-    std::string_view line = text.substr(0, end);
-    text.remove_prefix(std::min(end + 1, text.size()));
-    if (const std::size_t comment = line.find("//"); comment != std::string_view::npos)
-      line = line.substr(0, comment);
-    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
-    while (!line.empty() && blank(line.back())) line.remove_suffix(1);
-    if (line.empty()) continue;
-    if (line.front() != '#') return std::nullopt;
-    line.remove_prefix(1);
-    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
-    if (line.substr(0, 7) != "version") return std::nullopt;
-    line.remove_prefix(7);
-    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
-    if (line.size() < 3 || !std::all_of(line.begin(), line.begin() + 3, [](char c) {
-          return std::isdigit(static_cast<unsigned char>(c)) != 0;
-        })) {
-      return std::nullopt;
-    }
-    std::string_view number = line.substr(0, 3), profile = line.substr(3);
-    while (!profile.empty() && blank(profile.front())) profile.remove_prefix(1);
-    if (!profile.empty() && profile != "core" && profile != "compatibility" && profile != "es")
-      return std::nullopt;
-    return std::string(number) + (profile.empty() ? "" : " " + std::string(profile));
-  }
-  return std::nullopt;
+  const glsl::VersionDirective v = glsl::find_version(text);
+  const bool three_digits =
+      v.number.size() == 3 && std::all_of(v.number.begin(), v.number.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c)) != 0;
+      });
+  const bool plain_profile = v.profile.empty() || v.profile == "core" ||
+                             v.profile == "compatibility" || v.profile == "es";
+  if (!v.found || !three_digits || !plain_profile) return std::nullopt;
+  return v.number + (v.profile.empty() ? "" : " " + v.profile);
 }
 
 void warm_up_validation(const std::string& shader_text) {
