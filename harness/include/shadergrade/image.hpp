@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "shadergrade/diagnostics.hpp"
@@ -26,6 +27,17 @@ struct LargeBufferAllocator {
   LargeBufferAllocator(const LargeBufferAllocator<U>&) {}  // NOLINT: rebinding
   T* allocate(std::size_t n) { return static_cast<T*>(allocate_large_buffer(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) { free_large_buffer(p, n * sizeof(T)); }
+  // A buffer made with a size alone (`FloatBuffer(n)`, `resize(n)`) is left
+  // unwritten, for a decoder that fills every value itself: writing zeros
+  // first touches every page once more. Give a fill value to get one.
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   bool operator==(const LargeBufferAllocator&) const { return true; }
   bool operator!=(const LargeBufferAllocator&) const { return false; }
 };
@@ -41,6 +53,10 @@ struct Image {
   Image() = default;
   Image(int w, int h, float fill = 0.0f)
       : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, fill) {}
+  // Pixels left unwritten, for a caller that writes every one of them.
+  struct Unfilled {};
+  Image(int w, int h, Unfilled)
+      : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3) {}
 
   bool empty() const { return width <= 0 || height <= 0; }
   float* pixel(int x, int y) { return &pixels[(static_cast<std::size_t>(y) * width + x) * 3]; }

@@ -107,7 +107,7 @@ Result<Image> read(const fs::path& path) {
   if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (type & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
   if (!(type & PNG_COLOR_MASK_COLOR)) png_set_gray_to_rgb(png);
-  png_set_interlace_handling(png);
+  const bool interlaced = png_set_interlace_handling(png) > 1;
   png_read_update_info(png, info);
 
   const png_uint_32 width = png_get_image_width(png, info);
@@ -125,34 +125,42 @@ Result<Image> read(const fs::path& path) {
                             std::to_string(height) + " pixels, more than " +
                             std::to_string(kMaxPixels) + " in all");
   }
+  // The floats are written row by row as the file decodes, and left
+  // unwritten until then: a header that promises more pixels than the file
+  // holds costs only the rows it does hold. An interlaced file's passes
+  // each cover the whole image, so it is decoded whole first.
+  const std::size_t buffered_rows = interlaced ? height : 1;
   try {
-    rows.resize(row_bytes * height);
-    row_pointers.resize(height);
+    image = Image(static_cast<int>(width), static_cast<int>(height), Image::Unfilled{});
+    rows.resize(row_bytes * buffered_rows);
+    row_pointers.resize(buffered_rows);
   } catch (const std::bad_alloc&) {
     png_destroy_read_struct(&png, &info, nullptr);
     return single_error(name, 0, "image too large to load");
   }
-  for (png_uint_32 y = 0; y < height; ++y) row_pointers[y] = rows.data() + y * row_bytes;
-  png_read_image(png, row_pointers.data());
+  const std::size_t row_samples = std::size_t{width} * 3;
+  auto widen_row = [&](const png_byte* src, png_uint_32 y) {
+    float* dst = image.pixel(0, static_cast<int>(y));
+    if (out_depth == 16) {
+      for (std::size_t i = 0; i < row_samples; ++i) {  // PNG stores 16-bit samples big-endian
+        dst[i] = static_cast<float>((src[2 * i] << 8) | src[2 * i + 1]) / 65535.0f;
+      }
+    } else {
+      for (std::size_t i = 0; i < row_samples; ++i) dst[i] = src[i] / 255.0f;
+    }
+  };
+  if (interlaced) {
+    for (png_uint_32 y = 0; y < height; ++y) row_pointers[y] = rows.data() + y * row_bytes;
+    png_read_image(png, row_pointers.data());
+    for (png_uint_32 y = 0; y < height; ++y) widen_row(row_pointers[y], y);
+  } else {
+    for (png_uint_32 y = 0; y < height; ++y) {
+      png_read_row(png, rows.data(), nullptr);
+      widen_row(rows.data(), y);
+    }
+  }
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
-
-  // The floats only once the file has decoded: a header that promises more
-  // pixels than the file holds costs the rows alone.
-  try {
-    image = Image(static_cast<int>(width), static_cast<int>(height));
-  } catch (const std::bad_alloc&) {
-    return single_error(name, 0, "image too large to load");
-  }
-
-  const std::size_t n = image.pixels.size();
-  if (out_depth == 16) {
-    for (std::size_t i = 0; i < n; ++i) {  // PNG stores 16-bit samples big-endian
-      image.pixels[i] = static_cast<float>((rows[2 * i] << 8) | rows[2 * i + 1]) / 65535.0f;
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) image.pixels[i] = rows[i] / 255.0f;
-  }
   return image;
 }
 
