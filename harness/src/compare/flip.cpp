@@ -723,6 +723,44 @@ class TileWorker {
   std::vector<const float*> plus_, minus_;
 };
 
+// Sorts positive floats (infinity included) by their bit patterns, which
+// order as the values do, in three counting passes over 11, 11 and 10 bits:
+// a failing render has a hundred thousand non-zero errors or more, and
+// std::sort spent a fifth of a compare on them. The passes go back and forth
+// between `values` and one scratch buffer, read and written as bits.
+void sort_positive(std::vector<float>& values) {
+  const std::size_t n = values.size();
+  if (n < 256) {
+    std::sort(values.begin(), values.end());
+    return;
+  }
+  auto bits = [](const float* p) { return std::bit_cast<std::uint32_t>(*p); };
+  std::array<std::array<std::uint32_t, 2048>, 3> counts{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = bits(&values[i]);
+    ++counts[0][k & 2047u];
+    ++counts[1][(k >> 11) & 2047u];
+    ++counts[2][k >> 22];
+  }
+  std::vector<float> scratch(n);
+  float* from = values.data();
+  float* to = scratch.data();
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = 11 * pass;
+    auto& count = counts[static_cast<std::size_t>(pass)];
+    if (count[(bits(from) >> shift) & 2047u] == n) continue;  // one digit throughout
+    std::uint32_t offset = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = offset;
+      offset += here;
+    }
+    for (std::size_t i = 0; i < n; ++i) to[count[(bits(from + i) >> shift) & 2047u]++] = from[i];
+    std::swap(from, to);
+  }
+  if (from != values.data()) values.swap(scratch);
+}
+
 }  // namespace
 
 double pixels_per_degree(double distance_m, double width_m, double resolution_px) {
@@ -777,12 +815,20 @@ ErrorStatistics error_statistics(const FloatMap& errors) {
   // passing render) the error is 0, and zeros change neither the sums nor
   // where a running sum crosses a share, so the figures are the same.
   std::vector<float> sorted;
-  sorted.reserve(errors.values.size() / 4);
+  sorted.reserve(errors.values.size());  // pages are touched only where written
+  bool all_positive = true;
   for (float v : errors.values) {
-    if (v != 0.0f) sorted.push_back(v);
+    if (v != 0.0f) {
+      sorted.push_back(v);
+      all_positive = all_positive && v > 0.0f;
+    }
   }
   const bool has_zeros = sorted.size() < errors.values.size();
-  std::sort(sorted.begin(), sorted.end());
+  if (all_positive) {
+    sort_positive(sorted);
+  } else {
+    std::sort(sorted.begin(), sorted.end());  // NaN or negative: not FLIP's, but kept defined
+  }
   double sum = 0;
   for (float v : sorted) sum += v;
   s.mean = sum / static_cast<double>(errors.values.size());

@@ -607,6 +607,76 @@ TEST(ErrorStatistics, WeightedMedianDiffersFromThePlainMedian) {
   EXPECT_NEAR(t.third_weighted_quartile, 0.9, 1e-7);
 }
 
+// The statistics as their definition gives them, with std::sort over every
+// value, zeros included: what the faster sort of the non-zero values must
+// reproduce exactly.
+ErrorStatistics statistics_by_definition(const FloatMap& m) {
+  std::vector<float> v(m.values.begin(), m.values.end());
+  std::sort(v.begin(), v.end());
+  ErrorStatistics s;
+  double sum = 0;
+  for (float x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  s.min = v.front();
+  s.max = v.back();
+  double running = 0;
+  double* found[3] = {&s.first_weighted_quartile, &s.weighted_median, &s.third_weighted_quartile};
+  const double shares[3] = {0.25, 0.5, 0.75};
+  int next = 0;
+  for (float x : v) {
+    running += x;
+    while (next < 3 && running > shares[next] * sum) *found[next++] = x;
+  }
+  return s;
+}
+
+TEST(ErrorStatistics, ManyErrorsGiveTheFiguresOfAFullSort) {
+  // Enough values for the counting sort, spread over many exponents (tiny
+  // errors next to large ones), with zeros, ties, 1.0 and subnormals.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  FloatMap m(300, 200);
+  for (std::size_t i = 0; i < m.values.size(); ++i) {
+    const float u = unit(random);
+    switch (i % 7) {
+      case 0:
+        m.values[i] = 0.0f;
+        break;
+      case 1:
+        m.values[i] = u * u * u * u * u * u;
+        break;
+      case 2:
+        m.values[i] = 0.25f;
+        break;
+      case 3:
+        m.values[i] = i % 1000 == 3 ? 1.0f : u;
+        break;
+      case 4:
+        m.values[i] = i % 500 == 4 ? 1e-40f : u * 1e-3f;
+        break;
+      default:
+        m.values[i] = u;
+        break;
+    }
+  }
+  const ErrorStatistics fast = error_statistics(m);
+  const ErrorStatistics exact = statistics_by_definition(m);
+  EXPECT_EQ(fast.min, exact.min);
+  EXPECT_EQ(fast.max, exact.max);
+  EXPECT_NEAR(fast.mean, exact.mean, 1e-12);
+  EXPECT_EQ(fast.first_weighted_quartile, exact.first_weighted_quartile);
+  EXPECT_EQ(fast.weighted_median, exact.weighted_median);
+  EXPECT_EQ(fast.third_weighted_quartile, exact.third_weighted_quartile);
+
+  // A negative value is no FLIP error, but the figures stay those of a sort.
+  m.values[11] = -0.5f;
+  const ErrorStatistics with_negative = error_statistics(m);
+  const ErrorStatistics exact_negative = statistics_by_definition(m);
+  EXPECT_EQ(with_negative.min, -0.5);
+  EXPECT_EQ(with_negative.weighted_median, exact_negative.weighted_median);
+  EXPECT_EQ(with_negative.third_weighted_quartile, exact_negative.third_weighted_quartile);
+}
+
 TEST(ErrorStatistics, ZeroAndEmptyMaps) {
   const ErrorStatistics zero = error_statistics(FloatMap(5, 5, 0.0f));
   EXPECT_EQ(zero.mean, 0.0);
