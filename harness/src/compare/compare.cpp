@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <system_error>
 
 namespace sg {
 namespace {
@@ -71,9 +73,23 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
     return c;
   }
   c.flip = flip_error_map(reference, test, flip_options);
-  c.excused = position_tolerant_mask(reference, test, tolerance.mask_color_threshold,
-                                     tolerance.mask_radius);
+  // The mask and the statistics are independent and each takes about a
+  // millisecond: with a second thread to spare they are made at once.
+  auto mask = [&] {
+    return position_tolerant_mask(reference, test, tolerance.mask_color_threshold,
+                                  tolerance.mask_radius);
+  };
+  std::future<std::vector<std::uint8_t>> masking;
+  if (flip_options.threads > 1) {
+    try {
+      masking = std::async(std::launch::async, mask);
+    } catch (const std::system_error&) {
+      // no thread to be had (a sandbox's limit): the mask is made here below
+    }
+  }
+  if (!masking.valid()) masking = std::async(std::launch::deferred, mask);
   c.stats = error_statistics(c.flip);
+  c.excused = masking.get();
 
   const int w = reference.width, h = reference.height;
   double sum[3] = {0, 0, 0};
