@@ -138,7 +138,8 @@ endif()
 # solution shaders, no grading files). dpkg-shlibdeps finds the libraries
 # the binaries link; what Mesa loads at run time is named here.
 install(TARGETS shadergrade RUNTIME DESTINATION bin)
-install(TARGETS shadergrade_oiio shadergrade_stereo LIBRARY DESTINATION lib/shadergrade)
+install(TARGETS shadergrade_oiio shadergrade_stereo shadergrade_archive
+        LIBRARY DESTINATION lib/shadergrade)
 install(FILES harness/man/shadergrade.1 DESTINATION share/man/man1)
 set(shadergrade_package_data ${CMAKE_BINARY_DIR}/package-data)
 file(GLOB shadergrade_public_sheets LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/exercises

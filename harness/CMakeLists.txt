@@ -38,7 +38,26 @@ endfunction()
 
 sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 sg_module(protocol DEPS nlohmann_json::nlohmann_json)
-sg_module(submissions DEPS sg_core PkgConfig::ARCHIVE)
+sg_module(submissions DEPS sg_core ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::ARCHIVE)
+# Reading and writing archives lives in a plugin that sg_submissions opens on
+# first use (src/submissions/archive_plugin.hpp): linked directly, libarchive
+# and its nine libraries cost every process 2 ms at start-up. The plugin has
+# its own copy of submissions.cpp (the names it sorts archives by) and links
+# sg_core statically, which is therefore built as PIC.
+set_target_properties(sg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(shadergrade_archive MODULE src/archive/archive.cpp src/archive/zip_writer.cpp
+                                       src/archive/archive_plugin.cpp
+                                       src/submissions/submissions.cpp)
+target_include_directories(shadergrade_archive PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shadergrade_archive PRIVATE sg_core PkgConfig::ARCHIVE)
+target_compile_options(shadergrade_archive PRIVATE ${SHADERGRADE_WARNINGS})
+set_target_properties(shadergrade_archive PROPERTIES
+  PREFIX "lib" OUTPUT_NAME shadergrade_archive
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+  CXX_VISIBILITY_PRESET hidden)
+target_compile_definitions(sg_submissions PRIVATE
+  SHADERGRADE_ARCHIVE_PLUGIN="$<TARGET_FILE:shadergrade_archive>")
+add_dependencies(sg_submissions shadergrade_archive)
 
 # OpenImageIO lives in a plugin that sg_image loads on first use: linked
 # directly, its dependencies cost every process 0.4 s at start-up.

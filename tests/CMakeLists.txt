@@ -5,7 +5,7 @@ file(GLOB SHADERGRADE_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2
 if(SHADERGRADE_E2E_TESTS)
   add_executable(shadergrade_e2e_tests ${SHADERGRADE_E2E_TESTS})
   target_link_libraries(shadergrade_e2e_tests PRIVATE shadergrade_lib GTest::gtest GTest::gtest_main
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json PkgConfig::ARCHIVE)  # the tests write archives themselves
   target_compile_options(shadergrade_e2e_tests PRIVATE ${SHADERGRADE_WARNINGS})
   target_compile_definitions(shadergrade_e2e_tests PRIVATE
     SHADERGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
