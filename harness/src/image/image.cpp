@@ -15,6 +15,10 @@
 #include <system_error>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "png_codec.hpp"
 #include "shadergrade/files.hpp"
 
@@ -220,7 +224,27 @@ void clamp_to_unit(Image& image) {
 
 void quantize_to_8bit(Image& image) {
   // Clamped first: an 8-bit target cannot hold values outside [0, 1] either.
-  for (float& v : image.pixels) v = static_cast<float>(nearest_8bit_level(v)) / 255.0f;
+  // Every render of a check passes through here. GCC keeps the clamp's
+  // NaN-exact comparisons as branches, one pass per value; four at a time,
+  // the same steps as nearest_8bit_level take a quarter of the time, and
+  // give the same floats (tested against it bit for bit).
+  float* v = image.pixels.data();
+  const std::size_t n = image.pixels.size();
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  const __m128 scale = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
+  for (; i + 4 <= n; i += 4) {
+    // max(v, 0) gives its second operand, 0, where v is NaN: NaN to 0.
+    const __m128 x = _mm_mul_ps(_mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), zero), one), scale);
+    __m128i r = _mm_cvttps_epi32(_mm_add_ps(x, half));
+    // Where x + 0.5 rounded up past x's level (x just below a half), one less;
+    // the mask is -1 in those lanes.
+    r = _mm_add_epi32(r, _mm_castps_si128(_mm_cmplt_ps(x, _mm_sub_ps(_mm_cvtepi32_ps(r), half))));
+    _mm_storeu_ps(v + i, _mm_div_ps(_mm_cvtepi32_ps(r), scale));
+  }
+#endif
+  for (; i < n; ++i) v[i] = static_cast<float>(nearest_8bit_level(v[i])) / 255.0f;
 }
 
 Image side_by_side(const std::vector<const Image*>& images, int gap, float gap_value) {

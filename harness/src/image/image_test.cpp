@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -356,6 +357,25 @@ TEST(ImageHelpers, QuantizeTo8BitRoundsLikeStdRound) {
     ASSERT_EQ(nearest_8bit_level(values[i]), std::lround(clamped * 255.0f)) << values[i];
   }
   EXPECT_EQ(nearest_8bit_level(std::nanf("")), 0);
+}
+
+TEST(ImageHelpers, QuantizeTo8BitTakesNaNAndInfinitiesToTheDisplayLevels) {
+  // In every lane of the four-wide path and in the tail after it.
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> specials = {nan, inf, -inf, -0.0f, 3e38f, -3e38f, 1e-45f};
+  const std::vector<float> expected = {0.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};
+  for (std::size_t offset = 0; offset < 4; ++offset) {
+    std::vector<float> values(offset, 0.5f);
+    values.insert(values.end(), specials.begin(), specials.end());
+    while (values.size() % 3 != 0) values.push_back(0.25f);
+    Image im(static_cast<int>(values.size() / 3), 1);
+    std::copy(values.begin(), values.end(), im.pixels.begin());
+    quantize_to_8bit(im);
+    for (std::size_t k = 0; k < specials.size(); ++k) {
+      EXPECT_EQ(im.pixels[offset + k], expected[k]) << "value " << specials[k] << " at " << offset;
+      EXPECT_FALSE(std::signbit(im.pixels[offset + k]));
+    }
+  }
 }
 
 TEST(ImageHelpers, SideBySidePlacesImagesWithGaps) {
