@@ -36,11 +36,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 #include <variant>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "render/gl_context.hpp"
 #include "render/info_log.hpp"
@@ -599,10 +604,10 @@ GlBackend::MeshEntry* GlBackend::upload_mesh(const Mesh& mesh,
     layout.push_back(stream.location);
     layout.push_back(static_cast<int>(stream.semantic));
   }
-  const std::uint64_t hash = content_hash(
-      layout.data(), layout.size() * sizeof(int),
-      content_hash(mesh.indices.data(), index_bytes,
-                   content_hash(mesh.vertices.data(), vertex_bytes)));
+  const std::uint64_t hash =
+      content_hash(layout.data(), layout.size() * sizeof(int),
+                   content_hash(mesh.indices.data(), index_bytes,
+                                content_hash(mesh.vertices.data(), vertex_bytes)));
   for (MeshEntry& entry : meshes_) {
     if (entry.hash == hash && entry.vertex_count == mesh.vertices.size() &&
         entry.index_count == mesh.indices.size()) {
@@ -874,9 +879,9 @@ Result<Image> GlBackend::draw(ProgramId program, const DrawCall& call) {
 GlBackend::Program* GlBackend::program_of(ProgramId id, Diagnostics& diagnostics) {
   auto handle = handles_.find(id);
   if (handle != handles_.end()) return handle->second;
-  diagnostics.error({}, 0,
-                    "draw with program " + std::to_string(id) + ", which was not built or was " +
-                        "released");
+  diagnostics.error(
+      {}, 0,
+      "draw with program " + std::to_string(id) + ", which was not built or was " + "released");
   return nullptr;
 }
 
@@ -1086,8 +1091,9 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
   if (diagnostics.has_errors()) return diagnostics;
   ++stats_.draws;
 
-  // GL's row 0 is the bottom; an Image's is the top.
-  Image image(call.width, call.height);
+  // GL's row 0 is the bottom; an Image's is the top. Every pixel is written
+  // below, so none is zeroed first.
+  Image image(call.width, call.height, Image::Unfilled{});
   const auto w = static_cast<std::size_t>(call.width);
   const auto h = static_cast<std::size_t>(call.height);
   // Clamped below like a display would, NaN to 0; but a shader that computes
@@ -1098,7 +1104,29 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
   for (std::size_t y = 0; y < h; ++y) {
     const float* src = readback_.data() + (h - 1 - y) * w * 4;
     float* dst = image.pixels.data() + y * w * 3;
-    for (std::size_t x = 0; x < w; ++x) {
+    std::size_t x = 0;
+#if defined(__SSE2__)
+    // A pixel at a time, its four channels at once (GCC leaves the scalar
+    // loop's NaN-exact clamp as branches). Each store writes a fourth float,
+    // alpha, where the next pixel's red goes: the row's last pixel is left
+    // to the scalar loop, so no store reaches past the row.
+    const __m128i exponent = _mm_set1_epi32(0x7f800000);
+    const __m128i colour_lanes = _mm_set_epi32(0, -1, -1, -1);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    __m128i bad = _mm_setzero_si128();  // per lane, minus the count of non-finite values
+    for (; x + 1 < w; ++x) {
+      const __m128 p = _mm_loadu_ps(src + 4 * x);
+      // Infinite or NaN: every exponent bit set.
+      const __m128i e = _mm_and_si128(_mm_castps_si128(p), exponent);
+      bad = _mm_add_epi32(bad, _mm_and_si128(_mm_cmpeq_epi32(e, exponent), colour_lanes));
+      // max(p, 0) gives its second operand, 0, where p is NaN: as to_unit.
+      _mm_storeu_ps(dst + 3 * x, _mm_min_ps(_mm_max_ps(p, zero), one));
+    }
+    alignas(16) std::int32_t lanes[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), bad);
+    non_finite += static_cast<std::size_t>(-(lanes[0] + lanes[1] + lanes[2]));
+#endif
+    for (; x < w; ++x) {
       for (std::size_t c = 0; c < 3; ++c) {
         const float v = src[4 * x + c];
         non_finite += std::isfinite(v) ? 0 : 1;

@@ -216,6 +216,46 @@ TEST_P(BackendTest, ColoursAreClampedToTheUnitRange) {
   backend_->release_program(program);
 }
 
+TEST_P(BackendTest, NonFiniteColoursAreCountedAndShownAsADisplayWould) {
+  // NaN and infinities in chosen pixels: the first column, the middle one and
+  // the last (which the read-back converts on its own); alpha is not counted.
+  const ProgramId program = build(R"(#version 330 core
+uniform float uZero;
+layout(location = 0) out vec4 fragColor;
+void main() {
+  float nan = uZero / uZero;
+  float inf = 1.0 / uZero;
+  int x = int(gl_FragCoord.x);
+  if (x == 0) fragColor = vec4(nan, 0.5, -inf, 1.0);
+  else if (x == 3) fragColor = vec4(inf, -2.0, 0.75, nan);
+  else if (x == 6) fragColor = vec4(0.25, inf, nan, 1.0);
+  else fragColor = vec4(0.5, 0.25, 2.0, 1.0);
+}
+)");
+  const Mesh quad = full_screen_quad();
+  DrawCall call;
+  call.mesh = &quad;
+  call.width = 7;
+  call.height = 3;
+  call.uniforms = {{"uZero", 0.0f}};
+  const Result<Image> image = backend_->draw(program, call);
+  ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
+  // Two in the first column, one in the middle, two in the last: 5 a row.
+  EXPECT_NE(image.diagnostics().to_string().find("15 colour values the shaders computed are NaN "
+                                                 "or infinite"),
+            std::string::npos)
+      << image.diagnostics().to_string();
+  for (int y = 0; y < 3; ++y) {
+    EXPECT_TRUE(same_color(*image, 0, y, {0.0f, 0.5f, 0.0f})) << color_at(*image, 0, y);
+    EXPECT_TRUE(same_color(*image, 3, y, {1.0f, 0.0f, 0.75f})) << color_at(*image, 3, y);
+    EXPECT_TRUE(same_color(*image, 6, y, {0.25f, 1.0f, 0.0f})) << color_at(*image, 6, y);
+    for (int x : {1, 2, 4, 5}) {
+      EXPECT_TRUE(same_color(*image, x, y, {0.5f, 0.25f, 1.0f})) << color_at(*image, x, y);
+    }
+  }
+  backend_->release_program(program);
+}
+
 TEST_P(BackendTest, ClearColourShowsWhereNothingIsDrawn) {
   const ProgramId program = build(kFlatFragment);
   const Mesh triangle = upper_left_triangle();
@@ -882,12 +922,14 @@ TEST_P(BackendTest, FloatTargetsKeepWhatAnEightBitTargetClamps) {
   for (auto format : {PassTarget::Format::rgba16f, PassTarget::Format::rgba32f}) {
     auto image = backend_->draw_passes({fill_pass(fill, quad, format, bright)}, quarter, last);
     ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
-    EXPECT_TRUE(same_color(*image, 4, 4, {0.75f, 0.125f, 0.0625f}, 1e-3f)) << color_at(*image, 4, 4);
+    EXPECT_TRUE(same_color(*image, 4, 4, {0.75f, 0.125f, 0.0625f}, 1e-3f))
+        << color_at(*image, 4, 4);
   }
-  auto clamped =
-      backend_->draw_passes({fill_pass(fill, quad, PassTarget::Format::rgba8, bright)}, quarter, last);
+  auto clamped = backend_->draw_passes({fill_pass(fill, quad, PassTarget::Format::rgba8, bright)},
+                                       quarter, last);
   ASSERT_TRUE(clamped.ok()) << clamped.diagnostics().to_string();
-  EXPECT_TRUE(same_color(*clamped, 4, 4, {0.25f, 0.125f, 0.0625f}, 2e-3f)) << color_at(*clamped, 4, 4);
+  EXPECT_TRUE(same_color(*clamped, 4, 4, {0.25f, 0.125f, 0.0625f}, 2e-3f))
+      << color_at(*clamped, 4, 4);
   // The targets live for one render: a draw without the pass cannot sample it.
   const Result<Image> without = backend_->draw(quarter, last);
   ASSERT_FALSE(without.ok());
