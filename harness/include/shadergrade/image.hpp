@@ -95,10 +95,15 @@ void clamp_to_unit(Image& image);
 // Rounds every channel to the nearest multiple of 1/255 (what an 8-bit target stores).
 void quantize_to_8bit(Image& image);
 
-// The 8-bit level nearest to `v` clamped to [0, 1] (NaN to 0), halves up:
+// A value as a display shows it: clamped to [0, 1], and NaN, which no
+// display can show, to 0 (written so that every comparison with NaN fails
+// towards 0).
+inline float display_value(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// The 8-bit level nearest to display_value(v), halves up:
 // std::lround(v * 255) exactly, in a form that vectorises.
 inline std::uint8_t nearest_8bit_level(float v) {
-  const float x = (v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f) * 255.0f;
+  const float x = display_value(v) * 255.0f;
   // floor(x + 0.5) is std::round for x >= 0 except just below 0.5, where
   // the addition rounds up; the fix-up keeps it exact (r - 0.5 is exact).
   int r = static_cast<int>(x + 0.5f);

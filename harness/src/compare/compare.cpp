@@ -27,8 +27,6 @@ bool match_nearby(const Image& image, int x, int y, const float* color, float th
   return false;
 }
 
-float display(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
 }  // namespace
 
 std::vector<std::uint8_t> position_tolerant_mask(const Image& reference, const Image& test,
@@ -108,7 +106,7 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
       }
       const float* tp = test.pixel(x, y);
       const float* rp = reference.pixel(x, y);
-      for (int ch = 0; ch < 3; ++ch) sum[ch] += display(tp[ch]) - display(rp[ch]);
+      for (int ch = 0; ch < 3; ++ch) sum[ch] += display_value(tp[ch]) - display_value(rp[ch]);
     }
   }
   const double total = static_cast<double>(w) * h;

@@ -560,7 +560,7 @@ class TileWorker {
     const float* px = im.pixel(lo, row);
     for (int i = 0; i < n; ++i, px += 3) {
       for (int c = 0; c < 3; ++c) {
-        const float v = px[c] > 0.0f ? (px[c] < 1.0f ? px[c] : 1.0f) : 0.0f;
+        const float v = display_value(px[c]);
         const auto k = static_cast<std::size_t>(v * 255.0f + 0.5f);
         clamped[c][i] = v;
         if (table.input[k] == v) {

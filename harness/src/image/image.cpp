@@ -95,11 +95,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPluginName = "libshadergrade_oiio.so";
 
-float clamp_unit(float v) {
-  // Written so that NaN goes to 0: a display shows something, never NaN.
-  return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
 std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -219,7 +214,7 @@ Diagnostics write_image(const Image& image, const fs::path& path, int bits) {
 }
 
 void clamp_to_unit(Image& image) {
-  for (float& v : image.pixels) v = clamp_unit(v);
+  for (float& v : image.pixels) v = display_value(v);
 }
 
 void quantize_to_8bit(Image& image) {

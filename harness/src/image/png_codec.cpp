@@ -38,10 +38,6 @@ void on_error(png_structp png, png_const_charp text) {
 
 void on_warning(png_structp, png_const_charp) {}
 
-float to_unit(float v) {
-  return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}  // NaN to 0  // e.g. a bad colour profile: the pixels are fine
-
 class File {
  public:
   File(const fs::path& path, const char* mode) : f_(std::fopen(path.c_str(), mode)) {}
@@ -199,13 +195,13 @@ std::string write(const Image& image, const fs::path& path, int bits) {
     const float* src = image.pixel(0, y);
     if (bytes_per_sample == 2) {
       for (std::size_t i = 0; i < row_samples; ++i) {
-        const auto v = static_cast<unsigned>(to_unit(src[i]) * 65535.0f + 0.5f);
+        const auto v = static_cast<unsigned>(display_value(src[i]) * 65535.0f + 0.5f);
         row[2 * i] = static_cast<png_byte>(v >> 8);
         row[2 * i + 1] = static_cast<png_byte>(v & 0xff);
       }
     } else {
       for (std::size_t i = 0; i < row_samples; ++i) {
-        row[i] = static_cast<png_byte>(to_unit(src[i]) * 255.0f + 0.5f);
+        row[i] = static_cast<png_byte>(display_value(src[i]) * 255.0f + 0.5f);
       }
     }
     png_write_row(png, row.data());

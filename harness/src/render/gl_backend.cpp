@@ -246,12 +246,6 @@ std::string texture_format_problem(const TextureBinding& binding) {
   return {};
 }
 
-// A channel of the framebuffer as a display would show it; NaN counts as 0.
-float to_unit(float value) {
-  if (!(value > 0.0f)) return 0.0f;
-  return value < 1.0f ? value : 1.0f;
-}
-
 // Mesa's shader cache answers a build it has seen before without running the
 // compiler or linker, so their warnings come only with a cold cache. A report
 // must not depend on that: only errors (never cached) are passed on; the
@@ -1119,7 +1113,7 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
       // Infinite or NaN: every exponent bit set.
       const __m128i e = _mm_and_si128(_mm_castps_si128(p), exponent);
       bad = _mm_add_epi32(bad, _mm_and_si128(_mm_cmpeq_epi32(e, exponent), colour_lanes));
-      // max(p, 0) gives its second operand, 0, where p is NaN: as to_unit.
+      // max(p, 0) gives its second operand, 0, where p is NaN: as display_value.
       _mm_storeu_ps(dst + 3 * x, _mm_min_ps(_mm_max_ps(p, zero), one));
     }
     alignas(16) std::int32_t lanes[4];
@@ -1130,7 +1124,7 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
       for (std::size_t c = 0; c < 3; ++c) {
         const float v = src[4 * x + c];
         non_finite += std::isfinite(v) ? 0 : 1;
-        dst[3 * x + c] = to_unit(v);
+        dst[3 * x + c] = display_value(v);
       }
     }
   }
