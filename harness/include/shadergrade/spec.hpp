@@ -263,6 +263,32 @@ struct TaskSpec {
   Tolerance tolerance;
 };
 
+// What a sheet does about a habit of students' editors or uploads (the
+// [submission] table): a file saved with a byte-order mark, one with Windows
+// or old Mac line endings, a task's file under another name, or in a folder
+// below the submission's top. Graded as if written plainly, each is
+// accepted silently, accepted with a warning (the default: students learn
+// of it without losing points), costs the task `deduction` points, or
+// makes the task an error.
+enum class HabitPolicy { accept, warn, deduct, refuse };
+
+struct HabitRule {
+  HabitPolicy policy = HabitPolicy::warn;
+  double deduction = 0;  // points off the task, for deduct
+};
+
+struct SubmissionRules {
+  HabitRule bom;           // a UTF-8 byte-order mark at the start of a shader
+  HabitRule line_endings;  // CRLF or lone CR line endings
+  HabitRule file_name;     // found by case, a trailing .txt or an alternative extension
+  HabitRule folder;        // found in a folder below the submission's top
+  // The rules as text, for keys that decide a grade (the batch's journal).
+  std::string canonical() const;
+};
+
+// "accept", "warn", "deduct", "refuse".
+const char* habit_policy_name(HabitPolicy policy);
+
 struct SheetSpec {
   std::filesystem::path file;  // the spec file as given
   std::filesystem::path dir;   // its folder; relative paths resolve here
@@ -286,6 +312,7 @@ struct SheetSpec {
   // grader and `shadergrade validate --sheet` both check them from here.
   ValidationOptions validation;
   TextureSettings textures;
+  SubmissionRules submission;  // the [submission] table
   std::vector<TaskSpec> tasks;
   std::vector<SceneSpec> scenes;
 

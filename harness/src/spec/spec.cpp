@@ -280,8 +280,76 @@ TaskSpec read_task(const toml::table& t, const Tolerance& defaults, const std::s
   return task;
 }
 
+// One habit of [submission]: `<key> = "accept" | "warn" | "deduct" |
+// "refuse"`, and `<key>_deduction`, the points a deduct costs, which only a
+// deduct may (and must) give, so that a slip in either is not a silent 0.
+void read_habit(TableReader& r, const std::string& key, HabitRule& rule, const std::string& file,
+                Diagnostics& diagnostics) {
+  const std::string points_key = key + "_deduction";
+  std::string policy;
+  const toml::node* node = r.node(key);
+  r.string(key, policy);
+  const toml::node* points = r.node(points_key);
+  if (!policy.empty()) {
+    bool known = false;
+    for (HabitPolicy p :
+         {HabitPolicy::accept, HabitPolicy::warn, HabitPolicy::deduct, HabitPolicy::refuse}) {
+      if (policy == habit_policy_name(p)) rule.policy = p, known = true;
+    }
+    if (!known) {
+      diagnostics.error(file, node ? line_of(*node) : r.line(),
+                        "'" + key + "' in [submission] is \"" + policy +
+                            "\"; it must be \"accept\", \"warn\", \"deduct\" or \"refuse\"");
+      return;
+    }
+  }
+  if (rule.policy == HabitPolicy::deduct) {
+    r.number(points_key, rule.deduction, 0.0, 1e6, true);
+  } else if (points != nullptr) {
+    diagnostics.error(file, line_of(*points),
+                      "'" + points_key + "' in [submission] counts only with " + key +
+                          " = \"deduct\", but '" + key + "' is \"" +
+                          habit_policy_name(rule.policy) + "\"");
+  }
+}
+
+SubmissionRules read_submission(const toml::table& t, const std::string& file,
+                                Diagnostics& diagnostics) {
+  SubmissionRules rules;
+  TableReader r(t, "[submission]", file, diagnostics);
+  read_habit(r, "bom", rules.bom, file, diagnostics);
+  read_habit(r, "line_endings", rules.line_endings, file, diagnostics);
+  read_habit(r, "file_names", rules.file_name, file, diagnostics);
+  read_habit(r, "folders", rules.folder, file, diagnostics);
+  return rules;
+}
+
 }  // namespace
 }  // namespace spec_detail
+
+const char* habit_policy_name(HabitPolicy policy) {
+  switch (policy) {
+    case HabitPolicy::accept:
+      return "accept";
+    case HabitPolicy::warn:
+      return "warn";
+    case HabitPolicy::deduct:
+      return "deduct";
+    case HabitPolicy::refuse:
+      return "refuse";
+  }
+  return "warn";
+}
+
+std::string SubmissionRules::canonical() const {
+  std::ostringstream s;
+  for (const auto& [name, rule] : {std::pair{"bom", &bom}, std::pair{"line_endings", &line_endings},
+                                   std::pair{"file_names", &file_name},
+                                   std::pair{"folders", &folder}}) {
+    s << name << '=' << habit_policy_name(rule->policy) << ':' << rule->deduction << ' ';
+  }
+  return s.str();
+}
 
 std::string MeshSpec::canonical() const {
   std::ostringstream s;
@@ -385,6 +453,10 @@ Result<SheetSpec> parse_public(const toml::table& root, const std::string& displ
     if (!mistakes.empty()) sheet.mistakes_file = (dir / mistakes).lexically_normal();
     if (!baked.empty()) sheet.baked_images_dir = (dir / baked).lexically_normal();
     if (!student.empty()) sheet.default_student_dir = (dir / student).lexically_normal();
+  }
+
+  if (const toml::table* submission = top.table("submission")) {
+    sheet.submission = read_submission(*submission, display_path, diagnostics);
   }
 
   const std::size_t errors_before_contract = diagnostics.size();

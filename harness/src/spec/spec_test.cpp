@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 
 #include <filesystem>
@@ -329,6 +331,59 @@ signature = "light-distance-falloff"
   ASSERT_TRUE(good.ok()) << good.diagnostics().to_string();
   EXPECT_EQ(good->front().signature, kLightDistanceFalloff);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sg
+
+namespace sg {
+namespace {
+
+// The line of the n-th line of `extra` when appended to kMinimal.
+int line_after_minimal(int n) {
+  const std::string minimal = kMinimal;
+  return static_cast<int>(std::count(minimal.begin(), minimal.end(), '\n')) + n;
+}
+
+TEST(Spec, SubmissionRulesDefaultToAWarning) {
+  auto sheet = parse(kMinimal);
+  ASSERT_TRUE(sheet.ok());
+  for (const HabitRule* rule : {&sheet->submission.bom, &sheet->submission.line_endings,
+                                &sheet->submission.file_name, &sheet->submission.folder}) {
+    EXPECT_EQ(rule->policy, HabitPolicy::warn);
+  }
+}
+
+TEST(Spec, SubmissionRulesAreRead) {
+  auto sheet = parse(std::string(kMinimal) +
+                     "[submission]\nbom = \"deduct\"\nbom_deduction = 1.5\n"
+                     "line_endings = \"accept\"\nfile_names = \"refuse\"\nfolders = \"warn\"\n");
+  ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
+  EXPECT_EQ(sheet->submission.bom.policy, HabitPolicy::deduct);
+  EXPECT_DOUBLE_EQ(sheet->submission.bom.deduction, 1.5);
+  EXPECT_EQ(sheet->submission.line_endings.policy, HabitPolicy::accept);
+  EXPECT_EQ(sheet->submission.file_name.policy, HabitPolicy::refuse);
+  EXPECT_EQ(sheet->submission.folder.policy, HabitPolicy::warn);
+  EXPECT_NE(sheet->submission.canonical(), SubmissionRules().canonical());
+}
+
+TEST(Spec, MalformedSubmissionRulesAreReportedAtTheirLines) {
+  auto sheet = parse(std::string(kMinimal) +
+                     "[submission]\n"             // 1
+                     "bom = \"deduckt\"\n"         // 2: no such policy
+                     "line_endings = \"deduct\"\n"  // 3: without its points
+                     "file_names = \"warn\"\n"      // 4
+                     "file_names_deduction = 2\n"   // 5: points without a deduct
+                     "folder = \"warn\"\n");        // 6: misspelt key
+  ASSERT_FALSE(sheet.ok());
+  const Diagnostics& d = sheet.diagnostics();
+  EXPECT_TRUE(has_message(d, line_after_minimal(2), "'bom' in [submission] is \"deduckt\""))
+      << d.to_string();
+  EXPECT_TRUE(has_message(d, line_after_minimal(1), "needs 'line_endings_deduction'"))
+      << d.to_string();
+  EXPECT_TRUE(has_message(d, line_after_minimal(5), "counts only with file_names = \"deduct\""))
+      << d.to_string();
+  EXPECT_TRUE(has_message(d, line_after_minimal(6), "did you mean 'folders'")) << d.to_string();
 }
 
 }  // namespace

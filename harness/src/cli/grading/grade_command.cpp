@@ -87,6 +87,8 @@ bool prepare_batch(const CommonOptions& common, bool public_only, BatchOptions& 
     for (const auto& id : t.scenes) rubric += " " + id;
     rubric += "\n";
   }
+  // What the [submission] rules take off or refuse decides grades too.
+  rubric += sheet->submission.canonical() + "\n";
   options.sheet_key = sheet->id + "@" + sheet->version + "#" + hex64(content_hash(rubric));
   return true;
 }
