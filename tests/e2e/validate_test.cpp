@@ -659,7 +659,6 @@ TEST(ValidateCommand, NastyInputsGiveMessagesNotCrashes) {
       {"huge.frag", std::string(3u << 20, ' ')},
       {"utf8.frag", "#version 330 core\nvoid main() { float \xC3\x28 = 1.0; }\n"},
       {"utf16.frag", std::string("\xFF\xFE#\0v\0", 6)},
-      {"bom.frag", "\xEF\xBB\xBF#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n"},
       {"endless-if.frag", "#version 330 core\n#if 1\nvoid main() {}\n"},
       {"macro.frag",
        "#version 330 core\n#define A A A\n#define B(x) B(x) x\nvoid main() { A; B(1); }\n"},
@@ -686,6 +685,18 @@ TEST(ValidateCommand, NastyInputsGiveMessagesNotCrashes) {
     EXPECT_NE(r.output.find("error: "), std::string::npos) << name;
     EXPECT_LT(seconds, 20) << name;
   }
+}
+
+// A Windows editor's byte-order mark is said, and the shader after it read.
+TEST(ValidateCommand, AByteOrderMarkIsAWarning) {
+  TempDir dir;
+  const fs::path file = dir.path() / "bom.frag";
+  write_text(file, "\xEF\xBB\xBF#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n");
+  const CommandResult r = run_shadergrade("validate " + quoted(file.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ":1: warning: the file starts with a UTF-8 byte-order"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

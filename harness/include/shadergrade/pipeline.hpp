@@ -79,6 +79,12 @@ struct TaskResult {
   // The reference image of some scene could not be had (the solution does
   // not build, a baked image is missing): the sheet's fault, not the student's.
   bool reference_missing = false;
+  // How the task's files were found and what the student's editor left in
+  // them, one short line each ("Phong.frag for phong.frag", "BOM in
+  // phong.vert"), for the tutor's tasks.csv; the diagnostics say the same
+  // to the student, with the file.
+  std::vector<std::string> submission_notes;
+  double deducted = 0;  // points the sheet's [submission] rules took off
   int scenes_passed() const;
 };
 
@@ -297,6 +303,22 @@ class Grader {
   const DerivedTextures& derived(const PreparedScene& scene, const TextureSettings& settings);
   Result<ProgramId> build(const TaskSpec& task, const std::filesystem::path& dir,
                           Diagnostics& diagnostics);
+  Result<ProgramId> build_sources(const TaskSpec& task, const ShaderSource& vertex,
+                                  const ShaderSource& fragment, const std::filesystem::path& dir,
+                                  Diagnostics& diagnostics);
+  // A student's shaders of a task: found where the student put them
+  // (find_task_files; of several complete sets, the one that passes
+  // validation), read, and freed of the editor's habits under the sheet's
+  // [submission] rules, each said in `result`. Nothing when the task cannot
+  // be graded, with the errors in `result`.
+  struct StudentSources {
+    ShaderSource vertex;
+    ShaderSource fragment;
+    std::filesystem::path folder;
+  };
+  std::optional<StudentSources> student_sources(const TaskSpec& task,
+                                                const std::filesystem::path& dir,
+                                                TaskResult& result) const;
   // Draws the task's passes, then `program` over them: the one path every
   // render of a task takes.
   Result<Image> draw(const TaskSpec& task, ProgramId program, const SceneSpec& scene,

@@ -73,6 +73,13 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
 std::vector<Diagnostic> with_severity(const Diagnostics& d, Severity s) {
   std::vector<Diagnostic> out;
   for (const Diagnostic& x : d)
@@ -743,15 +750,24 @@ TEST(Robustness, LineDirectivesDoNotMoveTheReportedLines) {
   EXPECT_EQ(the_one(r.diagnostics, "'vNormal2'").line, 19);
 }
 
-TEST(Robustness, ByteOrderMarkIsReportedClearly) {
+TEST(Robustness, ByteOrderMarkIsAWarningAndTheRestIsRead) {
   const ValidationResult r = validate(phong_vert(), "\xEF\xBB\xBF" + phong_frag());
-  const std::vector<Diagnostic> errors = with_severity(r.diagnostics, Severity::error);
-  ASSERT_EQ(errors.size(), 1u) << r.diagnostics.to_string();
-  EXPECT_EQ(errors[0].line, 1);
-  EXPECT_NE(errors[0].message.find("byte-order mark (BOM)"), std::string::npos);
-  EXPECT_NE(errors[0].message.find("save it as UTF-8 without BOM"), std::string::npos);
-  EXPECT_TRUE(r.linked);
-  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(with_severity(r.diagnostics, Severity::error).empty()) << r.diagnostics.to_string();
+  const std::vector<Diagnostic> warnings = with_severity(r.diagnostics, Severity::warning);
+  ASSERT_EQ(warnings.size(), 1u) << r.diagnostics.to_string();
+  EXPECT_EQ(warnings[0].line, 1);
+  EXPECT_EQ(warnings[0].key, "glsl.bom");
+  EXPECT_NE(warnings[0].message.find("save it as UTF-8 without BOM"), std::string::npos);
+  EXPECT_TRUE(r.ok());
+}
+
+TEST(Robustness, CrlfAndLoneCrKeepTheReportedLines) {
+  // A misspelt name on line 18 of the fragment shader, however its lines end.
+  const std::string f = replace(phong_frag(), "normalize(vNormal)", "normalize(vNormal2)");
+  for (const std::string ending : {"\r\n", "\r"}) {
+    const ValidationResult r = validate(phong_vert(), replace_all(f, "\n", ending));
+    EXPECT_EQ(the_one(r.diagnostics, "'vNormal2'").line, 18) << ending.size();
+  }
 }
 
 TEST(Robustness, NulByteIsReportedAtItsLine) {

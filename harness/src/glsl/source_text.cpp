@@ -171,7 +171,9 @@ PreparedSource prepare_source(const std::string& path, std::string_view raw) {
 
   std::size_t i = 0;
   if (raw.substr(0, 3) == "\xEF\xBB\xBF") {
-    out.issues.add(lang::message(Severity::error, path, 1, "glsl.bom", {}, 1));
+    // Editors on Windows add it; what follows is the student's code, read
+    // as it is (the grader strips it before it gets here and says so).
+    out.issues.add(lang::message(Severity::warning, path, 1, "glsl.bom", {}, 1));
     i = 3;
   }
 

@@ -16,7 +16,8 @@ TEST(PrepareSource, StripsAndReportsBom) {
   const PreparedSource p = prepare_source("a.frag", "\xEF\xBB\xBF#version 330 core\n");
   EXPECT_EQ(p.text, "#version 330 core\n");
   ASSERT_EQ(p.issues.size(), 1u);
-  EXPECT_EQ(p.issues.items()[0].severity, Severity::error);
+  // A warning: what follows the mark is the student's code, compiled as is.
+  EXPECT_EQ(p.issues.items()[0].severity, Severity::warning);
   EXPECT_EQ(p.issues.items()[0].line, 1);
   EXPECT_TRUE(p.compilable);
 }

@@ -16,6 +16,7 @@
 #include "shadergrade/glsl.hpp"
 #include "shadergrade/lean.hpp"
 #include "shadergrade/mesh.hpp"
+#include "shadergrade/task_files.hpp"
 #include "shadergrade/text.hpp"
 #include "shadergrade/texture.hpp"
 
@@ -357,12 +358,17 @@ Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
   diagnostics.append(vertex.diagnostics());
   diagnostics.append(fragment.diagnostics());
   if (!vertex || !fragment) return diagnostics;
+  return build_sources(task, *vertex, *fragment, dir, diagnostics);
+}
 
+Result<ProgramId> Grader::build_sources(const TaskSpec& task, const ShaderSource& vertex,
+                                        const ShaderSource& fragment, const fs::path& dir,
+                                        Diagnostics& diagnostics) {
   set_activity("compiling the shaders of task '" + task.id + "' in " + display_path(dir));
   {
     Stopwatch watch(times_.validate);
     ValidationResult validation =
-        validate_program(*vertex, *fragment, sheet_.interface, sheet_.validation);
+        validate_program(vertex, fragment, sheet_.interface, sheet_.validation);
     diagnostics.append(validation.diagnostics);
     if (!validation.ok()) return diagnostics;
   }
@@ -370,7 +376,7 @@ Result<ProgramId> Grader::build(const TaskSpec& task, const fs::path& dir,
   auto b = backend();
   if (!b) return b.diagnostics();
   Stopwatch watch(times_.compile);
-  auto program = (*b)->build_program(*vertex, *fragment, contract_bindings(sheet_.interface));
+  auto program = (*b)->build_program(vertex, fragment, contract_bindings(sheet_.interface));
   diagnostics.append(program.diagnostics());
   return program;
 }
@@ -501,10 +507,10 @@ namespace {
 
 // The backend's warnings about a render that worked (NaN or infinite
 // colours), addressed to the student's shader with the usual causes.
-void tell_render_warnings(const Diagnostics& warnings, const SceneSpec& scene, const TaskSpec& task,
-                          const fs::path& student_dir, Diagnostics& out) {
+void tell_render_warnings(const Diagnostics& warnings, const SceneSpec& scene,
+                          const std::string& fragment_file, Diagnostics& out) {
   for (const Diagnostic& d : warnings) {
-    out.warning(display_path(student_dir / task.fragment_file), 0,
+    out.warning(fragment_file, 0,
                 "in scene '" + scene.id + "', " + d.message +
                     ": look for a division by zero, normalize() of a zero vector, or sqrt(), "
                     "log() or pow() of a negative number");
@@ -534,7 +540,10 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
     for (const SceneSpec* scene : scenes) result.scenes.push_back(unrendered(*scene));
     return result;
   }
-  auto program = build(task, student_dir, result.diagnostics);
+  auto sources = student_sources(task, student_dir, result);
+  auto program = sources ? build_sources(task, sources->vertex, sources->fragment,
+                                         sources->folder, result.diagnostics)
+                         : Result<ProgramId>(result.diagnostics);
   if (!program) {
     result.verdict = Verdict::error;
     for (const SceneSpec* scene : scenes) result.scenes.push_back(unrendered(*scene));
@@ -579,7 +588,8 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
       s.rendered = true;
       s.student = std::move(image.value());
       if (!told_render_warnings && !image.diagnostics().empty()) {
-        tell_render_warnings(image.diagnostics(), *scene, task, student_dir, result.diagnostics);
+        tell_render_warnings(image.diagnostics(), *scene, sources->fragment.path,
+                             result.diagnostics);
         told_render_warnings = true;
       }
       s.reference = reference_image->image;
@@ -603,7 +613,7 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
 
   const int total = static_cast<int>(result.scenes.size());
   const int passed = result.scenes_passed();
-  result.points = task_points(task.points, passed, total);
+  result.points = std::max(0.0, task_points(task.points, passed, total) - result.deducted);
   result.verdict = task_verdict(passed, total, any_error);
   return result;
 }
@@ -615,10 +625,17 @@ void Grader::warm_up_validation(const fs::path& dir,
         std::find(task_ids.begin(), task_ids.end(), task.id) == task_ids.end()) {
       continue;
     }
-    // read_shader's checks apply: no link out of the folder, no huge file.
-    for (const auto& [file, stage] : {std::pair{task.vertex_file, ShaderStage::vertex},
-                                      std::pair{task.fragment_file, ShaderStage::fragment}}) {
-      if (auto source = read_shader(dir / file, stage, dir)) sg::warm_up_validation(source->text);
+    // The files the task will grade, as it finds them; read_shader's checks
+    // apply: no link out of the folder, no huge file.
+    const auto places = find_task_files(dir, task.vertex_file, task.fragment_file, sheet_.id);
+    if (places.empty() || !places.front().complete()) continue;
+    for (const auto& [file, stage] :
+         {std::pair{places.front().vertex->path, ShaderStage::vertex},
+          std::pair{places.front().fragment->path, ShaderStage::fragment}}) {
+      if (auto source = read_shader(file, stage, dir)) {
+        normalise_editor_habits(source->text);
+        sg::warm_up_validation(source->text);
+      }
     }
   }
 }
