@@ -29,6 +29,10 @@ struct TaskGrade {
   std::vector<std::string> failing_scenes;
   std::vector<std::string> mistakes;  // diagnosed known mistakes, each once
   std::string message;                // why, for error, timeout and crash
+  // How the task's files were found and what the editor left in them
+  // ("Phong.frag for phong.frag", "BOM in phong.vert"): protocol's
+  // GradedTask::submission.
+  std::vector<std::string> submission;
 };
 
 struct StudentGrade {

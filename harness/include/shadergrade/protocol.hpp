@@ -54,6 +54,9 @@ struct GradedTask {
   double points = 0;
   double max_points = 0;
   std::vector<std::string> messages;
+  // How the task's files were found and what the editor left in them
+  // (TaskResult::submission_notes), for the tutor's tasks.csv.
+  std::vector<std::string> submission;
   std::vector<GradedScene> scenes;
 };
 

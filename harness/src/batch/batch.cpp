@@ -350,7 +350,7 @@ BatchResult grade_batch(const BatchOptions& given_options,
         grade.content_hash = "unreadable";
         for (const auto& task : options.task_ids) {
           grade.tasks.push_back(
-              {task, Verdict::error, 0, grading.max_points(task), {}, {}, grade.problem});
+              {task, Verdict::error, 0, grading.max_points(task), {}, {}, grade.problem, {}});
         }
       } else {
         grade.content_hash = submission_content_hash(*folder);

@@ -49,14 +49,15 @@ StudentGrade sample(const std::string& id, double phong) {
   StudentGrade g;
   g.id = id;
   g.content_hash = "h-" + id;
-  g.tasks = {{"gouraud", Verdict::pass, 10, 10, {}, {}, ""},
+  g.tasks = {{"gouraud", Verdict::pass, 10, 10, {}, {}, "", {}},
              {"phong",
               phong == 10 ? Verdict::pass : Verdict::fail,
               phong,
               10,
               {"knot", "sphere-scaled"},
               {"not-renormalised"},
-              ""}};
+              "",
+              {}}};
   return g;
 }
 
@@ -72,8 +73,12 @@ TEST(Gradebook, HasTheIdColumnATaskColumnEachAndTheTotalSortedById) {
 TEST(Gradebook, TaskDetailsListFailingScenesAndMistakesAndQuoteWhatNeedsIt) {
   StudentGrade g = sample("adam", 2.5);
   g.tasks[1].message = "line one\nsaid \"no\", twice";
+  g.tasks[1].submission = {"Phong.frag for phong.frag", "BOM in phong.vert"};
   const std::string csv = task_details_csv({g});
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "id,task,verdict,points,max_points,failing_scenes,mistakes,submission,message");
   EXPECT_NE(csv.find("adam,phong,fail,2.50,10.00,knot sphere-scaled,not-renormalised,"
+                     "\"Phong.frag for phong.frag; BOM in phong.vert\","
                      "\"line one\nsaid \"\"no\"\", twice\""),
             std::string::npos)
       << csv;
@@ -122,7 +127,7 @@ namespace {
 TEST(GradeDiff, ListsWhoChangedAndWhy) {
   StudentGrade adam = sample("adam", 2.5), zoe = sample("zoe", 10);
   StudentGrade adam_after = adam;
-  adam_after.tasks[1] = {"phong", Verdict::pass, 10, 10, {}, {}, ""};
+  adam_after.tasks[1] = {"phong", Verdict::pass, 10, 10, {}, {}, "", {}};
   StudentGrade new_one = sample("mia", 10);
   const std::string diff = grade_diff({adam, zoe}, {adam_after, zoe, new_one});
   EXPECT_NE(diff.find("2 students changed"), std::string::npos) << diff;

@@ -27,6 +27,7 @@ nlohmann::json to_json(const StudentGrade& grade) {
                      {"max_points", t.max_points},
                      {"failing_scenes", t.failing_scenes},
                      {"mistakes", t.mistakes},
+                     {"submission", t.submission},
                      {"message", t.message}});
   }
   return {{"id", grade.id},
@@ -57,6 +58,7 @@ StudentGrade student_grade_from_json(const nlohmann::json& j) {
       task.failing_scenes = t.value("failing_scenes", std::vector<std::string>());
       task.mistakes = t.value("mistakes", std::vector<std::string>());
       task.message = t.value("message", std::string());
+      task.submission = t.value("submission", std::vector<std::string>());
       g.tasks.push_back(std::move(task));
     }
   }
@@ -73,6 +75,7 @@ std::vector<TaskGrade> task_grades_from_check(const nlohmann::json& check) {
     task.verdict = t.verdict;
     task.points = t.points;
     task.max_points = t.max_points;
+    task.submission = t.submission;
     std::set<std::string> mistakes;
     for (const protocol::GradedScene& s : t.scenes) {
       if (s.rendered && !s.passed) task.failing_scenes.push_back(s.id);
@@ -190,15 +193,17 @@ std::string gradebook_csv(const std::vector<StudentGrade>& grades,
 }
 
 std::string task_details_csv(const std::vector<StudentGrade>& grades) {
-  std::string out = "id,task,verdict,points,max_points,failing_scenes,mistakes,message\n";
+  std::string out =
+      "id,task,verdict,points,max_points,failing_scenes,mistakes,submission,message\n";
   for (const StudentGrade* g : sorted(grades)) {
     if (!g->problem.empty() && g->tasks.empty()) {
-      out += csv_field(g->id) + ",,error,0,0,,," + csv_field(g->problem) + "\n";
+      out += csv_field(g->id) + ",,error,0,0,,,," + csv_field(g->problem) + "\n";
     }
     for (const auto& t : g->tasks) {
       out += csv_field(g->id) + "," + csv_field(t.task) + "," + verdict_name(t.verdict) + "," + number(t.points) +
              "," + number(t.max_points) + "," + csv_field(join(t.failing_scenes, " ")) + "," +
-             csv_field(join(t.mistakes, " ")) + "," + csv_field(t.message) + "\n";
+             csv_field(join(t.mistakes, " ")) + "," + csv_field(join(t.submission, "; ")) + "," +
+             csv_field(t.message) + "\n";
     }
   }
   return out;

@@ -80,6 +80,7 @@ nlohmann::json to_json(const GradesFile& grades) {
                      {"points", task.points},
                      {"max_points", task.max_points},
                      {"messages", task.messages},
+                     {"submission", task.submission},
                      {"scenes", scenes}});
   }
   return {{"sheet", grades.sheet},       {"sheet_version", grades.sheet_version},
@@ -132,6 +133,7 @@ std::optional<GradesFile> grades_from_json(const nlohmann::json& json) {
     task.points = field(t, "points", 0.0);
     task.max_points = field(t, "max_points", 0.0);
     task.messages = strings(t, "messages");
+    task.submission = strings(t, "submission");
     if (t.is_object() && t.contains("scenes") && t["scenes"].is_array()) {
       for (const auto& s : t["scenes"]) {
         GradedScene scene;

@@ -515,6 +515,7 @@ nlohmann::json check_result_json(const CheckResult& result) {
     t.points = task.points;
     t.max_points = task.max_points;
     for (const auto& d : task.diagnostics) t.messages.push_back(d.to_string());
+    t.submission = task.submission_notes;
     for (const auto& scene : task.scenes) {
       protocol::GradedScene s;
       s.id = scene.scene_id;
