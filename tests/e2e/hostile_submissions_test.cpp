@@ -147,8 +147,15 @@ class HostileSubmissions : public ::testing::Test {
                   with(reference_entries(""), {Entry::Type::symlink, "evil.frag", "/etc/passwd"}));
     write_archive(subs / "device-entry.tar.gz",
                   with(reference_entries(""), {Entry::Type::device, "tty.frag", ""}));
-    write_archive(subs / "bomb.zip", with(reference_entries(""), {Entry::Type::file, "padding.bin",
-                                                                  std::string(200u << 20, '\0')}));
+    // Each file under the limit for one (16 MiB), together over the 64 MiB
+    // of a submission: a bomb, refused whole. (One file over its limit is
+    // only skipped.)
+    std::vector<Entry> bomb = reference_entries("");
+    for (int i = 0; i < 5; ++i) {
+      bomb.push_back(
+          {Entry::Type::file, "padding" + std::to_string(i), std::string(15u << 20, '\0')});
+    }
+    write_archive(subs / "bomb.zip", bomb);
     std::vector<Entry> many = reference_entries("");
     for (int i = 0; i < 3000; ++i) many.push_back({Entry::Type::file, "f" + std::to_string(i), ""});
     write_archive(subs / "many.tar.gz", many);
@@ -231,15 +238,32 @@ TEST_F(HostileSubmissions, PipesAndDevicesAreNotRead) {
   }
 }
 
-TEST_F(HostileSubmissions, ArchivesThatReachOutOrAreTooMuchAreRefusedByName) {
-  for (const char* name : {"dotdot.tar.gz", "absolute.zip", "symlink-entry.tar.gz",
-                           "device-entry.tar.gz", "bomb.zip", "many.tar.gz"}) {
+TEST_F(HostileSubmissions, ArchiveEntriesThatReachOutAreSkippedByName) {
+  // None is a task's file: the rest of each archive is graded.
+  for (const auto& [name, why] :
+       {std::pair{"dotdot.tar.gz", "its path has a \"..\" component"},
+        {"absolute.zip", "it has an absolute path"},
+        {"symlink-entry.tar.gz", "it is a symbolic link"},
+        {"device-entry.tar.gz", "it is a device file"}}) {
+    EXPECT_EQ(row(name), submission_id(name) + ",10.00,10.00,10.00,10.00,40.00") << name;
+    const std::string feedback =
+        read_file(out() / "students" / submission_id(name) / "feedback.txt").value_or("");
+    EXPECT_NE(feedback.find("was not unpacked: " + std::string(why)), std::string::npos)
+        << name << ":\n"
+        << feedback;
+  }
+  EXPECT_FALSE(fs::exists(absolute_target()));
+  for (fs::path p = out(); !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    EXPECT_FALSE(fs::exists(p / (marker_ + ".frag"))) << "written outside: " << p;
+  }
+}
+
+TEST_F(HostileSubmissions, ArchivesThatAreTooMuchAreRefusedByName) {
+  for (const char* name : {"bomb.zip", "many.tar.gz"}) {
     EXPECT_EQ(row(name), submission_id(name) + ",0.00,0.00,0.00,0.00,0.00") << name;
   }
   const std::string tasks = tasks_csv();
-  for (const char* why :
-       {"component", "it has an absolute path", "it is a symbolic link", "it is a device file",
-        "the limit for one file", "more than 2000 entries"}) {
+  for (const char* why : {"the limit for one submission", "more than 2000 entries"}) {
     EXPECT_NE(tasks.find(why), std::string::npos) << why << "\n" << tasks;
   }
   EXPECT_FALSE(fs::exists(absolute_target()));

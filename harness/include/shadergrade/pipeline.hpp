@@ -319,6 +319,9 @@ class Grader {
   std::optional<StudentSources> student_sources(const TaskSpec& task,
                                                 const std::filesystem::path& dir,
                                                 TaskResult& result) const;
+  // Warnings in `result` for the archive entries that unpacking left out of
+  // `dir` (read_skipped_entries) and that are no task's file.
+  void tell_skipped_entries(const std::filesystem::path& dir, CheckResult& result) const;
   // Draws the task's passes, then `program` over them: the one path every
   // render of a task takes.
   Result<Image> draw(const TaskSpec& task, ProgramId program, const SceneSpec& scene,

@@ -69,6 +69,30 @@ struct UnpackLimits {
   std::uint64_t max_entries = 2000;           // headers read, folders included
 };
 
+// An archive entry that was not unpacked: it costs only itself, unless it
+// is (or replaces) a file of a task, which the grader then makes an error.
+struct SkippedEntry {
+  std::string path;  // as the archive names it, '\\' read as '/'
+  // Why, as the key of its sentence under [archive] in the message
+  // catalogues: absolute, dotdot, hard_link, symlink, device, pipe, socket,
+  // special, too_large, unnamed, root.
+  std::string reason;
+  std::string detail;  // a link's target, or the limit in bytes
+};
+
+// The hidden file in an unpacked submission's folder that lists its skipped
+// entries, for the grader in the child process that grades the folder.
+inline constexpr const char* kSkippedEntriesFile = ".shadergrade-skipped";
+
+// Writes `entries` to `folder`/kSkippedEntriesFile (nothing when empty), one
+// line each, "reason<TAB>detail<TAB>path", control characters as '?'.
+Diagnostics write_skipped_entries(const std::filesystem::path& folder,
+                                  const std::vector<SkippedEntry>& entries);
+
+// The entries that file lists; none when there is no such file. Lines that
+// are not of the form above are ignored.
+std::vector<SkippedEntry> read_skipped_entries(const std::filesystem::path& folder);
+
 // The folder that holds the submission's files.
 //  - A folder submission is its own folder, returned as is (nothing copied),
 //    unless it holds nothing but one archive (besides hidden entries): then
@@ -77,9 +101,13 @@ struct UnpackLimits {
 //  - An archive is extracted with libarchive into `work_dir/<id>/`, replacing
 //    whatever an earlier run left there, so a resubmission never mixes with
 //    its predecessor. Entries with an absolute path or a ".." component,
-//    symlinks, hard links and device or other special files are refused, as
-//    is going over `limits`; a corrupt archive is an error with libarchive's
-//    message. After an error nothing of the extraction is left behind.
+//    symlinks, hard links, device or other special files and files over
+//    `limits.max_file_bytes` are skipped: a warning names each, and the
+//    list is written to the returned folder (write_skipped_entries) for the
+//    grader. Going over the total or the entry limit (a bomb, a home
+//    folder), and a corrupt archive, are errors for the whole archive, with
+//    libarchive's message. After an error nothing of the extraction is left
+//    behind.
 //    macOS Finder's "__MACOSX/" metadata tree is not extracted, since it is
 //    never part of the work and would hide the top folder below.
 //  - The returned folder is the extraction root, descended while it holds

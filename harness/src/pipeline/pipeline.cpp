@@ -659,6 +659,7 @@ CheckResult Grader::check(const fs::path& student_dir, const std::vector<std::st
     }
   }
   if (result.diagnostics.has_errors()) return result;
+  tell_skipped_entries(student_dir, result);
 
   {
     // The first validation would wait some 40 ms for glslang's built-in

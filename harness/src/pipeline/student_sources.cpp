@@ -7,6 +7,7 @@
 #include "shadergrade/glsl.hpp"
 #include "shadergrade/lang.hpp"
 #include "shadergrade/pipeline.hpp"
+#include "shadergrade/submissions.hpp"
 #include "shadergrade/task_files.hpp"
 #include "shadergrade/text.hpp"
 
@@ -131,11 +132,48 @@ void judge_file(HabitJudge& judge, const SubmissionRules& rules, const ShaderSou
   }
 }
 
+bool is_file_of(const SkippedEntry& entry, const TaskSpec& task) {
+  const std::string name = fs::path(entry.path).filename().string();
+  return match_task_file(name, fs::path(task.vertex_file).filename().string()) ||
+         match_task_file(name, fs::path(task.fragment_file).filename().string());
+}
+
+Diagnostic skipped_entry_message(Severity severity, const std::string& file,
+                                 const SkippedEntry& entry, const std::string& key) {
+  return lang::message(
+      severity, file, 0, key,
+      {{"entry", entry.path}, {"@reason", "archive." + entry.reason}, {"detail", entry.detail}});
+}
+
 }  // namespace
+
+void Grader::tell_skipped_entries(const fs::path& dir, CheckResult& result) const {
+  for (const SkippedEntry& entry : read_skipped_entries(dir)) {
+    const bool of_a_task = std::any_of(sheet_.tasks.begin(), sheet_.tasks.end(),
+                                       [&](const TaskSpec& t) { return is_file_of(entry, t); });
+    // The task it is a file of says so itself, as an error.
+    if (of_a_task) continue;
+    result.diagnostics.add(
+        skipped_entry_message(Severity::warning, display_path(dir), entry, "archive.skipped"));
+  }
+}
 
 std::optional<Grader::StudentSources> Grader::student_sources(const TaskSpec& task,
                                                               const fs::path& dir,
                                                               TaskResult& result) const {
+  // An archive entry left out of the folder that is, or would have
+  // replaced, one of the task's files: grading what is there instead would
+  // grade what the student did not mean.
+  bool skipped = false;
+  for (const SkippedEntry& entry : read_skipped_entries(dir)) {
+    if (!is_file_of(entry, task)) continue;
+    result.diagnostics.add(
+        skipped_entry_message(Severity::error, display_path(dir), entry, "files.skipped_entry"));
+    result.submission_notes.push_back(entry.path + " not unpacked (" + entry.reason + ")");
+    skipped = true;
+  }
+  if (skipped) return std::nullopt;
+
   const std::vector<TaskFilePlace> places =
       find_task_files(dir, task.vertex_file, task.fragment_file, sheet_.id);
   std::vector<const TaskFilePlace*> complete;

@@ -41,6 +41,7 @@ std::string in_quotes(std::string_view s) { return '"' + std::string(s) + '"'; }
 struct EntryPath {
   fs::path relative;
   std::string refusal;  // empty when the path is acceptable
+  std::string reason;   // the refusal's SkippedEntry::reason
 };
 
 EntryPath entry_path(std::string name) {
@@ -50,9 +51,9 @@ EntryPath entry_path(std::string name) {
   for (char& c : name) {
     if (c == '\\') c = '/';
   }
-  if (!name.empty() && name[0] == '/') return {{}, "it has an absolute path"};
+  if (!name.empty() && name[0] == '/') return {{}, "it has an absolute path", "absolute"};
   if (name.size() >= 2 && name[1] == ':' && std::isalpha(static_cast<unsigned char>(name[0]))) {
-    return {{}, "it has an absolute path (a drive letter)"};
+    return {{}, "it has an absolute path (a drive letter)", "absolute"};
   }
   EntryPath out;
   std::size_t start = 0;
@@ -60,24 +61,25 @@ EntryPath entry_path(std::string name) {
     std::size_t end = name.find('/', start);
     if (end == std::string::npos) end = name.size();
     const std::string_view part = std::string_view(name).substr(start, end - start);
-    if (part == "..") return {{}, "its path has a \"..\" component"};
+    if (part == "..") return {{}, "its path has a \"..\" component", "dotdot"};
     if (!part.empty() && part != ".") out.relative /= std::string(part);
     start = end + 1;
   }
   return out;
 }
 
-const char* special_file_kind(mode_t type) {
+// What a special entry is, in words and as a SkippedEntry::reason.
+std::pair<const char*, const char*> special_file_kind(mode_t type) {
   switch (type) {
     case AE_IFCHR:
     case AE_IFBLK:
-      return "it is a device file";
+      return {"it is a device file", "device"};
     case AE_IFIFO:
-      return "it is a named pipe";
+      return {"it is a named pipe", "pipe"};
     case AE_IFSOCK:
-      return "it is a socket";
+      return {"it is a socket", "socket"};
     default:
-      return "it is of an unknown file type";
+      return {"it is of an unknown file type", "special"};
   }
 }
 
@@ -137,32 +139,53 @@ class Extraction {
     diagnostics_.error(archive_name_, 0, "refused entry " + in_quotes(name) + ": " + why);
     return false;
   }
+  // An entry that is no plain file of the tree costs only itself: it is
+  // left out and named, and the grader makes the task it is a file of an
+  // error (read_skipped_entries); the rest of the archive is unpacked.
+  bool skip(std::string_view name, const std::string& why, std::string reason,
+            std::string detail = {}) {
+    diagnostics_.warning(archive_name_, 0, "skipped entry " + in_quotes(name) + ": " + why);
+    std::string path(name);
+    for (char& c : path) {
+      if (c == '\\') c = '/';
+    }
+    skipped_.push_back({std::move(path), std::move(reason), std::move(detail)});
+    return true;
+  }
 
+ public:
+  const std::vector<SkippedEntry>& skipped() const { return skipped_; }
+
+ private:
   bool extract(archive* a, archive_entry* entry) {
     const char* raw_name = archive_entry_pathname_utf8(entry);
     if (raw_name == nullptr) raw_name = archive_entry_pathname(entry);
     if (raw_name == nullptr || *raw_name == '\0') {
-      return refuse("", "its name is empty or cannot be read");
+      return skip("", "its name is empty or cannot be read", "unnamed");
     }
     const std::string name(raw_name);
     const EntryPath path = entry_path(name);
-    if (!path.refusal.empty()) return refuse(name, path.refusal);
+    if (!path.refusal.empty()) return skip(name, path.refusal, path.reason);
     // Finder's resource forks: never the student's work, and extracting them
     // would hide the single top folder from the descent.
     if (!path.relative.empty() && *path.relative.begin() == "__MACOSX") return true;
-    if (archive_entry_hardlink(entry) != nullptr) {
-      return refuse(name,
-                    "it is a hard link (to " + in_quotes(archive_entry_hardlink(entry)) + ")");
+    if (const char* target = archive_entry_hardlink(entry)) {
+      return skip(name, "it is a hard link (to " + in_quotes(target) + ")", "hard_link", target);
     }
     const mode_t type = archive_entry_filetype(entry);
     if (archive_entry_symlink(entry) != nullptr || type == AE_IFLNK) {
       const char* target = archive_entry_symlink(entry);
-      return refuse(name, "it is a symbolic link" +
-                              (target != nullptr ? " (to " + in_quotes(target) + ")" : ""));
+      return skip(name,
+                  "it is a symbolic link" +
+                      (target != nullptr ? " (to " + in_quotes(target) + ")" : std::string()),
+                  "symlink", target != nullptr ? target : "");
     }
     if (type == AE_IFDIR) return make_folder(name, root_ / path.relative);
-    if (type != AE_IFREG) return refuse(name, special_file_kind(type));
-    if (path.relative.empty()) return refuse(name, "a file cannot be the archive's root");
+    if (type != AE_IFREG) {
+      const auto [why, reason] = special_file_kind(type);
+      return skip(name, why, reason);
+    }
+    if (path.relative.empty()) return skip(name, "a file cannot be the archive's root", "root");
     return write_file(a, entry, name, root_ / path.relative);
   }
 
@@ -173,10 +196,14 @@ class Extraction {
     return true;
   }
 
+  // One file too large is skipped (its data is never written); what the
+  // whole archive unpacks to is the bomb's measure, and refuses it all.
   bool over_file_limit(std::string_view name, std::uint64_t size) {
     if (size <= limits_.max_file_bytes) return false;
-    refuse(name, "it unpacks to more than " + std::to_string(limits_.max_file_bytes) +
-                     " bytes, the limit for one file");
+    skip(name,
+         "it unpacks to more than " + std::to_string(limits_.max_file_bytes) +
+             " bytes, the limit for one file",
+         "too_large", std::to_string(limits_.max_file_bytes));
     return true;
   }
   bool over_total_limit(std::string_view name, std::uint64_t extra) {
@@ -192,7 +219,8 @@ class Extraction {
     if (archive_entry_size_is_set(entry)) {
       const auto announced =
           static_cast<std::uint64_t>(std::max<la_int64_t>(0, archive_entry_size(entry)));
-      if (over_file_limit(name, announced) || over_total_limit(name, announced)) return false;
+      if (over_file_limit(name, announced)) return true;
+      if (over_total_limit(name, announced)) return false;
     }
     if (file.has_parent_path() && !make_folder(name, file.parent_path())) return false;
     // O_NOFOLLOW as a second line of defence, should a link ever get into the
@@ -201,14 +229,20 @@ class Extraction {
     const int fd =
         ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) return refuse(name, "cannot write " + file.string() + ": " + std::strerror(errno));
-    const bool ok = copy_data(a, name, file, fd);
+    bool too_large = false;
+    const bool ok = copy_data(a, name, file, fd, too_large);
     if (::close(fd) != 0 && ok) {
       return refuse(name, "cannot write " + file.string() + ": " + std::strerror(errno));
+    }
+    if (too_large) {
+      // A header that lied about the size: what was written of it goes.
+      std::error_code ec;
+      fs::remove(file, ec);
     }
     return ok;
   }
 
-  bool copy_data(archive* a, std::string_view name, const fs::path& file, int fd) {
+  bool copy_data(archive* a, std::string_view name, const fs::path& file, int fd, bool& too_large) {
     std::array<char, 64 * 1024> buffer;
     std::uint64_t written = 0;
     for (;;) {
@@ -216,7 +250,11 @@ class Extraction {
       if (n == 0) return true;
       if (n < 0) return refuse(name, "cannot unpack it: " + libarchive_message(a));
       const auto size = static_cast<std::uint64_t>(n);
-      if (over_file_limit(name, written + size) || over_total_limit(name, size)) return false;
+      if (over_file_limit(name, written + size)) {
+        too_large = true;
+        return true;
+      }
+      if (over_total_limit(name, size)) return false;
       written += size;
       total_bytes_ += size;
       for (la_ssize_t done = 0; done < n;) {
@@ -235,6 +273,7 @@ class Extraction {
   fs::path root_;
   UnpackLimits limits_;
   Diagnostics diagnostics_;
+  std::vector<SkippedEntry> skipped_;
   std::uint64_t entries_ = 0;
   std::uint64_t total_bytes_ = 0;
 };
@@ -312,14 +351,18 @@ Result<fs::path> unpack_submission(const Submission& s, const fs::path& work_dir
   fs::create_directories(root, ec);
   if (ec) return single_error(root.string(), 0, "cannot create this folder: " + ec.message());
 
-  Diagnostics diagnostics = Extraction(s, root, limits).run();
+  Extraction extraction(s, root, limits);
+  Diagnostics diagnostics = extraction.run();
   if (diagnostics.has_errors()) {
     // Half an archive must not be graded, nor be mistaken for a result later.
     std::error_code ignored;
     fs::remove_all(root, ignored);
     return diagnostics;
   }
-  return {descend(root), std::move(diagnostics)};
+  const fs::path folder = descend(root);
+  diagnostics.append(write_skipped_entries(folder, extraction.skipped()));
+  if (diagnostics.has_errors()) return diagnostics;
+  return {folder, std::move(diagnostics)};
 }
 
 }  // namespace sg

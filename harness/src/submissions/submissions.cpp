@@ -194,6 +194,46 @@ Result<std::vector<Submission>> discover_submissions(const fs::path& dir) {
   return {std::move(found), std::move(diagnostics)};
 }
 
+namespace {
+
+std::string printable(std::string s) {
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  }
+  return s;
+}
+
+}  // namespace
+
+Diagnostics write_skipped_entries(const fs::path& folder,
+                                  const std::vector<SkippedEntry>& entries) {
+  if (entries.empty()) return {};
+  std::string text;
+  for (const SkippedEntry& e : entries) {
+    text += printable(e.reason) + '\t' + printable(e.detail) + '\t' + printable(e.path) + '\n';
+  }
+  return write_file_atomically(folder / kSkippedEntriesFile, {text});
+}
+
+std::vector<SkippedEntry> read_skipped_entries(const fs::path& folder) {
+  std::vector<SkippedEntry> out;
+  const std::optional<std::string> text = read_file(folder / kSkippedEntriesFile);
+  if (!text) return out;
+  std::size_t start = 0;
+  while (start < text->size()) {
+    std::size_t end = text->find('\n', start);
+    if (end == std::string::npos) end = text->size();
+    const std::string_view line = std::string_view(*text).substr(start, end - start);
+    start = end + 1;
+    const std::size_t a = line.find('\t');
+    const std::size_t b = a == std::string_view::npos ? a : line.find('\t', a + 1);
+    if (b == std::string_view::npos) continue;
+    out.push_back({std::string(line.substr(b + 1)), std::string(line.substr(0, a)),
+                   std::string(line.substr(a + 1, b - a - 1))});
+  }
+  return out;
+}
+
 std::string submission_content_hash(const fs::path& folder) {
   std::vector<std::pair<std::string, fs::path>> files;
   std::error_code ec;

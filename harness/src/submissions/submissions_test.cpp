@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <fstream>
 #include <random>
 
 #include "shadergrade/files.hpp"
@@ -543,61 +544,106 @@ void expect_refused(const TempDir& t, const Submission& s, const std::string& en
   EXPECT_FALSE(fs::exists(t.path() / "work/evil"));
 }
 
-TEST(SubmissionUnpackSafety, RefusesDotDotComponents) {
+// An entry that is no plain file of the tree: the rest is unpacked, a
+// warning names the archive and the entry, the list for the grader holds
+// it, and nothing lands outside the work folder.
+std::vector<SkippedEntry> expect_skipped(const TempDir& t, const Submission& s,
+                                         const std::string& entry, const std::string& why,
+                                         const std::string& reason,
+                                         const UnpackLimits& limits = {}) {
+  Result<fs::path> r = unpack_submission(s, t.path() / "work", limits);
+  EXPECT_FALSE(t.path().empty());
+  if (!r.ok()) {
+    ADD_FAILURE() << r.diagnostics().to_string();
+    return {};
+  }
+  const std::string text = r.diagnostics().to_string();
+  EXPECT_FALSE(r.diagnostics().has_errors()) << text;
+  EXPECT_NE(text.find(s.source.string() + ": warning: skipped entry \"" + entry + "\""),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(why), std::string::npos) << text;
+  const std::vector<SkippedEntry> skipped = read_skipped_entries(*r);
+  EXPECT_TRUE(std::any_of(skipped.begin(), skipped.end(), [&](const SkippedEntry& e) {
+    return e.reason == reason;
+  })) << reason;
+  EXPECT_FALSE(fs::exists(t.path() / "evil"));
+  EXPECT_FALSE(fs::exists(t.path() / "work/evil"));
+  return skipped;
+}
+
+TEST(SubmissionUnpackSafety, SkipsDotDotComponents) {
   TempDir t;
   for (const std::string name : {"m.zip", "m.tgz"}) {
     SCOPED_TRACE(name);
-    expect_refused(t,
-                   archive_submission(t.path(), name, {file("ok.frag", "x"), file("../evil", "x")}),
-                   "../evil", "\"..\" component");
-    expect_refused(t, archive_submission(t.path(), name, {file("a/../../../evil", "x")}),
-                   "a/../../../evil", "\"..\" component");
+    const Submission s =
+        archive_submission(t.path(), name, {file("ok.frag", "x"), file("../evil", "x")});
+    expect_skipped(t, s, "../evil", "\"..\" component", "dotdot");
+    EXPECT_TRUE(fs::exists(t.path() / "work" / s.id / "ok.frag"));  // the rest is there
+    expect_skipped(
+        t, archive_submission(t.path(), name, {file("ok.frag", "x"), file("a/../../../evil", "x")}),
+        "a/../../../evil", "\"..\" component", "dotdot");
   }
   // Windows-style separators: libarchive's zip reader turns them into '/'
   // itself; in a tar the extraction does, so the ".." is caught either way.
-  expect_refused(t, archive_submission(t.path(), "w.zip", {file("..\\..\\evil", "x")}),
-                 "../../evil", "\"..\" component");
-  expect_refused(t, archive_submission(t.path(), "w.tgz", {file("..\\..\\evil", "x")}),
-                 "..\\..\\evil", "\"..\" component");
+  expect_skipped(t, archive_submission(t.path(), "w.zip", {file("..\\..\\evil", "x")}),
+                 "../../evil", "\"..\" component", "dotdot");
+  const auto tar =
+      expect_skipped(t, archive_submission(t.path(), "w.tgz", {file("..\\..\\evil", "x")}),
+                     "..\\..\\evil", "\"..\" component", "dotdot");
+  ASSERT_EQ(tar.size(), 1u);
+  EXPECT_EQ(tar[0].path, "../../evil");  // as the grader matches it
 }
 
-TEST(SubmissionUnpackSafety, RefusesAbsolutePaths) {
+TEST(SubmissionUnpackSafety, SkipsAbsolutePaths) {
   TempDir t;
   for (const std::string name : {"m.zip", "m.tgz"}) {
     SCOPED_TRACE(name);
-    expect_refused(t, archive_submission(t.path(), name, {file("/etc/x", "x")}), "/etc/x",
-                   "absolute path");
+    expect_skipped(t,
+                   archive_submission(t.path(), name, {file("ok.frag", "x"), file("/etc/x", "x")}),
+                   "/etc/x", "absolute path", "absolute");
   }
-  expect_refused(t, archive_submission(t.path(), "w.zip", {file("C:\\Windows\\x", "x")}),
-                 "C:/Windows/x", "absolute path");
-  expect_refused(t, archive_submission(t.path(), "w.tgz", {file("C:\\Windows\\x", "x")}),
-                 "C:\\Windows\\x", "absolute path");
+  expect_skipped(t, archive_submission(t.path(), "w.zip", {file("C:\\Windows\\x", "x")}),
+                 "C:/Windows/x", "absolute path", "absolute");
+  expect_skipped(t, archive_submission(t.path(), "w.tgz", {file("C:\\Windows\\x", "x")}),
+                 "C:\\Windows\\x", "absolute path", "absolute");
 }
 
-TEST(SubmissionUnpackSafety, RefusesSymlinksAndHardLinks) {
+TEST(SubmissionUnpackSafety, SkipsSymlinksAndHardLinks) {
   TempDir t;
   for (const std::string name : {"m.zip", "m.tgz"}) {
     SCOPED_TRACE(name);
-    expect_refused(
-        t, archive_submission(t.path(), name, {{Entry::Type::symlink, "link.frag", "/etc/passwd"}}),
-        "link.frag", "symbolic link (to \"/etc/passwd\")");
+    const auto skipped = expect_skipped(
+        t,
+        archive_submission(
+            t.path(), name,
+            {file("ok.frag", "x"), {Entry::Type::symlink, "link.frag", "/etc/passwd"}}),
+        "link.frag", "symbolic link (to \"/etc/passwd\")", "symlink");
+    ASSERT_EQ(skipped.size(), 1u);
+    EXPECT_EQ(skipped[0].path, "link.frag");
+    EXPECT_EQ(skipped[0].detail, "/etc/passwd");
+    EXPECT_FALSE(fs::exists(fs::symlink_status(t.path() / "work/m/link.frag")));
   }
-  expect_refused(
+  expect_skipped(
       t,
       archive_submission(t.path(), "h.tgz",
                          {file("a.frag", "x"), {Entry::Type::hardlink, "b.frag", "/etc/passwd"}}),
-      "b.frag", "hard link");
+      "b.frag", "hard link", "hard_link");
 }
 
-TEST(SubmissionUnpackSafety, RefusesDevicesAndPipes) {
+TEST(SubmissionUnpackSafety, SkipsDevicesAndPipes) {
   TempDir t;
-  expect_refused(t, archive_submission(t.path(), "d.tgz", {{Entry::Type::device, "null", ""}}),
-                 "null", "device file");
-  expect_refused(t, archive_submission(t.path(), "p.tgz", {{Entry::Type::fifo, "pipe", ""}}),
-                 "pipe", "named pipe");
+  expect_skipped(t,
+                 archive_submission(t.path(), "d.tgz",
+                                    {file("ok.frag", "x"), {Entry::Type::device, "null", ""}}),
+                 "null", "device file", "device");
+  expect_skipped(t,
+                 archive_submission(t.path(), "p.tgz",
+                                    {file("ok.frag", "x"), {Entry::Type::fifo, "pipe", ""}}),
+                 "pipe", "named pipe", "pipe");
 }
 
-TEST(SubmissionUnpackSafety, RefusesAFileOverTheLimitForOneFile) {
+TEST(SubmissionUnpackSafety, SkipsAFileOverTheLimitForOneFile) {
   TempDir t;
   UnpackLimits limits;
   limits.max_file_bytes = 1000;
@@ -606,8 +652,15 @@ TEST(SubmissionUnpackSafety, RefusesAFileOverTheLimitForOneFile) {
     const Submission s = archive_submission(
         t.path(), name,
         {file("small.frag", std::string(1000, 'a')), file("big.frag", std::string(1001, 'a'))});
-    expect_refused(t, s, "big.frag", "limit for one file", limits);
+    expect_skipped(t, s, "big.frag", "limit for one file", "too_large", limits);
+    EXPECT_TRUE(fs::exists(t.path() / "work/m/small.frag"));
+    EXPECT_FALSE(fs::exists(t.path() / "work/m/big.frag"));
   }
+  // The defaults: one 20 MiB file of zeros, a few KiB packed, is never written.
+  const Submission zeros = archive_submission(
+      t.path(), "zeros.zip", {file("ok.frag", "x"), file("zeros", std::string(20u << 20, '\0'))});
+  expect_skipped(t, zeros, "zeros", "limit for one file", "too_large");
+  EXPECT_FALSE(fs::exists(t.path() / "work/zeros/zeros"));
 }
 
 TEST(SubmissionUnpackSafety, RefusesAZipBombOverTheTotalLimit) {
@@ -625,10 +678,22 @@ TEST(SubmissionUnpackSafety, RefusesAZipBombOverTheTotalLimit) {
     EXPECT_LT(fs::file_size(s.source), 8u * 1024);  // it really is compressed
     expect_refused(t, s, "f6", "limit for one submission", limits);
   }
-  // The defaults: one 20 MiB file of zeros, a few KiB packed.
-  const Submission bomb =
-      archive_submission(t.path(), "bomb.zip", {file("zeros", std::string(20u << 20, '\0'))});
-  expect_refused(t, bomb, "zeros", "limit for one file");
+}
+
+TEST(SkippedEntries, RoundTripThroughTheFolderAndIgnoreWhatIsNotALine) {
+  TempDir t;
+  EXPECT_TRUE(write_skipped_entries(t.path(), {}).empty());
+  EXPECT_FALSE(fs::exists(t.path() / kSkippedEntriesFile));  // nothing to say, no file
+  ASSERT_TRUE(write_skipped_entries(t.path(), {{"a/b\nc.frag", "symlink", "/etc/shadow"},
+                                               {"x.frag", "too_large", "16"}})
+                  .empty());
+  std::ofstream(t.path() / kSkippedEntriesFile, std::ios::app) << "no tabs here\n";
+  const std::vector<SkippedEntry> read = read_skipped_entries(t.path());
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0].path, "a/b?c.frag");  // a newline cannot split the list
+  EXPECT_EQ(read[0].reason, "symlink");
+  EXPECT_EQ(read[0].detail, "/etc/shadow");
+  EXPECT_EQ(read[1].reason, "too_large");
 }
 
 TEST(SubmissionUnpackSafety, RefusesTooManyEntries) {
