@@ -197,6 +197,9 @@ std::optional<Grader::StudentSources> Grader::student_sources(const TaskSpec& ta
         result.diagnostics.append(read_shader(dir / file, stage, dir).diagnostics());
         continue;
       }
+      // At the top, where the sheet wants it, it needs no word: the other
+      // file's "not found" says what is missing.
+      if (half->relative.empty()) continue;
       const FoundShader& found = *(stage == ShaderStage::vertex ? half->vertex : half->fragment);
       const std::string missing =
           stage == ShaderStage::vertex ? task.fragment_file : task.vertex_file;
@@ -207,7 +210,9 @@ std::optional<Grader::StudentSources> Grader::student_sources(const TaskSpec& ta
                                             {"folder", place_name(*half)}}));
     }
     if (!result.diagnostics.has_errors()) {
-      result.diagnostics.error(display_path(dir), 0, "the task's shaders cannot be read");
+      result.diagnostics.add(lang::message(
+          Severity::error, display_path(dir), 0, "files.not_found",
+          {{"vertex", task.vertex_file}, {"fragment", task.fragment_file}}));
     }
     return std::nullopt;
   }

@@ -340,6 +340,15 @@ TEST_F(Layouts, HalfATaskElsewhereIsNamedInTheError) {
   EXPECT_NE(d.message.find("'t.frag'"), std::string::npos) << d.message;
 }
 
+TEST_F(Layouts, AFileMissingAtTheTopIsNamedAsBefore) {
+  write(sub() / "t.vert", kVertex);
+  const TaskResult r = grade();
+  EXPECT_EQ(r.verdict, Verdict::error);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.diagnostics.to_string();
+  EXPECT_NE(r.diagnostics.items()[0].message.find("file not found"), std::string::npos);
+  EXPECT_TRUE(r.diagnostics.items()[0].file.ends_with("t.frag"));
+}
+
 TEST_F(Layouts, TheSheetDecidesWhatAHabitCosts) {
   write(sub() / "t.vert", windows(kVertex));
   write(sub() / "T.frag", kFragment);

@@ -36,6 +36,7 @@
 #include "shadergrade/lang.hpp"
 #include "shadergrade/report.hpp"
 #include "shadergrade/supervise.hpp"
+#include "shadergrade/task_files.hpp"
 
 namespace sg::cli {
 
@@ -47,7 +48,7 @@ namespace {
 // and attribute change come within a few milliseconds).
 constexpr int kSettleMilliseconds = 30;
 
-// The tasks whose vertex or fragment file is `name`.
+// The tasks whose vertex or fragment file is `name` (match_task_file).
 std::set<std::string> tasks_of_file(const SheetSpec& sheet, const std::string& name,
                                     const std::vector<std::string>& selected) {
   std::set<std::string> out;
@@ -56,7 +57,13 @@ std::set<std::string> tasks_of_file(const SheetSpec& sheet, const std::string& n
         std::find(selected.begin(), selected.end(), task.id) == selected.end()) {
       continue;
     }
-    if (task.vertex_file == name || task.fragment_file == name) out.insert(task.id);
+    // Under the names the check finds the task's files by, so that a save
+    // of Phong.frag or phong.fs is seen as well.
+    if (task.vertex_file == name || task.fragment_file == name ||
+        match_task_file(name, fs::path(task.vertex_file).filename().string()) ||
+        match_task_file(name, fs::path(task.fragment_file).filename().string())) {
+      out.insert(task.id);
+    }
   }
   return out;
 }
