@@ -79,19 +79,23 @@ class HabitJudge {
         // Once per habit and task: a BOM in both files is one habit.
         if (deducted_.insert(habit).second) {
           result_.deducted += rule.deduction;
-          result_.diagnostics.add(
-              lang::message(Severity::warning, file, 0, "submission.deducted",
-                            {{"points", points_text(rule.deduction)}, {"task", task_.id}}));
+          result_.diagnostics.add(lang::message(Severity::warning, file, 0, "submission.deducted",
+                                                {{"points", points_text(rule.deduction)},
+                                                 {"max", points_text(task_.points)},
+                                                 {"task", task_.id}}));
         }
         note += " (-" + points_text(rule.deduction) + ")";
         break;
       }
       case HabitPolicy::refuse: {
-        const std::string file = warning.file;
-        warning.severity = Severity::error;
-        result_.diagnostics.add(std::move(warning));
-        result_.diagnostics.add(
-            lang::message(Severity::error, file, 0, "submission.refused", {{"task", task_.id}}));
+        // Said in place of the warning, whose "it is graded" would not hold;
+        // the habit's own slots (the names, the folder) word what and fix.
+        lang::Slots slots = warning.slots;
+        slots.emplace_back("task", task_.id);
+        slots.emplace_back("@what", "submission.what_" + habit);
+        slots.emplace_back("@fix", "submission.fix_" + habit);
+        result_.diagnostics.add(lang::message(Severity::error, warning.file, warning.line,
+                                              "submission.refused", std::move(slots)));
         note += " (refused)";
         refused_ = true;
         break;
@@ -210,9 +214,9 @@ std::optional<Grader::StudentSources> Grader::student_sources(const TaskSpec& ta
                                             {"folder", place_name(*half)}}));
     }
     if (!result.diagnostics.has_errors()) {
-      result.diagnostics.add(lang::message(
-          Severity::error, display_path(dir), 0, "files.not_found",
-          {{"vertex", task.vertex_file}, {"fragment", task.fragment_file}}));
+      result.diagnostics.add(
+          lang::message(Severity::error, display_path(dir), 0, "files.not_found",
+                        {{"vertex", task.vertex_file}, {"fragment", task.fragment_file}}));
     }
     return std::nullopt;
   }

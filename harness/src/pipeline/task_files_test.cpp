@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shadergrade/lang.hpp"
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/render.hpp"
 
@@ -357,7 +358,7 @@ TEST_F(Layouts, TheSheetDecidesWhatAHabitCosts) {
       grade("\n[submission]\nbom = \"deduct\"\nbom_deduction = 2.5\nfile_names = \"accept\"\n");
   EXPECT_EQ(deducted.verdict, Verdict::pass) << deducted.diagnostics.to_string();
   EXPECT_DOUBLE_EQ(deducted.points, 7.5);
-  EXPECT_NE(with_key(deducted, "submission.deducted").message.find("2.5 points"),
+  EXPECT_NE(with_key(deducted, "submission.deducted").message.find("2.5 of the 10 points"),
             std::string::npos);
   EXPECT_FALSE(has_key(deducted, "files.renamed"));  // accepted without a word
   EXPECT_TRUE(has_key(deducted, "files.crlf"));      // the default: a warning
@@ -365,8 +366,24 @@ TEST_F(Layouts, TheSheetDecidesWhatAHabitCosts) {
   const TaskResult refused = grade("\n[submission]\nline_endings = \"refuse\"\n");
   EXPECT_EQ(refused.verdict, Verdict::error);
   EXPECT_EQ(refused.points, 0);
-  EXPECT_EQ(with_key(refused, "files.crlf").severity, Severity::error);
-  EXPECT_TRUE(has_key(refused, "submission.refused"));
+  const Diagnostic refusal = with_key(refused, "submission.refused");
+  EXPECT_EQ(refusal.severity, Severity::error);
+  EXPECT_TRUE(refusal.file.ends_with("t.vert")) << refusal.file;
+  EXPECT_NE(refusal.message.find("does not accept Windows (CR LF) or old Mac (CR) line endings"),
+            std::string::npos)
+      << refusal.message;
+  EXPECT_FALSE(has_key(refused, "files.crlf"));  // its "it is graded" would not hold
+  // Worded again in German from its slots, as a German report does.
+  EXPECT_NE(lang::in_language(refusal, "de").message.find("nimmt Windows- (CR LF)"),
+            std::string::npos)
+      << lang::in_language(refusal, "de").message;
+
+  const TaskResult renamed = grade("\n[submission]\nfile_names = \"refuse\"\n");
+  EXPECT_EQ(renamed.verdict, Verdict::error);
+  EXPECT_NE(with_key(renamed, "submission.refused")
+                .message.find("does not accept 'T.frag' for 't.frag', so task 't' is not graded: "
+                              "rename it to 't.frag' and submit again"),
+            std::string::npos);
 }
 
 }  // namespace
