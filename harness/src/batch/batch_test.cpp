@@ -86,6 +86,15 @@ TEST(Gradebook, TaskDetailsListFailingScenesAndMistakesAndQuoteWhatNeedsIt) {
   EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
 }
 
+TEST(Journal, KeepsHowATasksFilesWereFound) {
+  StudentGrade g = sample("adam", 10);
+  g.tasks[1].submission = {"phong.fs for phong.frag"};
+  const StudentGrade back = student_grade_from_json(to_json(g));
+  ASSERT_EQ(back.tasks.size(), 2u);
+  EXPECT_EQ(back.tasks[1].submission, g.tasks[1].submission);
+  EXPECT_TRUE(back.tasks[0].submission.empty());
+}
+
 TEST(Journal, KeepsResultsAcrossRunsAndIgnoresATornLineAndOtherSheets) {
   const fs::path file = fs::temp_directory_path() / ("sg-journal-" + std::to_string(getpid()));
   fs::remove(file);
