@@ -3,8 +3,6 @@
 // beside a correct control, and `shadergrade grade` must read nothing
 // outside each submission, write nothing outside its output folder, grade
 // every other submission, and name every bad one in the gradebook.
-#include <archive.h>
-#include <archive_entry.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -18,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "crafted_archive.hpp"
 #include "e2e_support.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/submissions.hpp"
@@ -27,46 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One entry of a crafted archive.
-struct Entry {
-  enum class Type { file, symlink, device } type = Type::file;
-  std::string name;
-  std::string data;  // the bytes, or the link's target
-};
-
-void write_archive(const fs::path& path, const std::vector<Entry>& entries) {
-  archive* a = archive_write_new();
-  if (path.extension() == ".zip") {
-    archive_write_set_format_zip(a);
-  } else {
-    archive_write_set_format_pax_restricted(a);
-    archive_write_add_filter_gzip(a);
-  }
-  ASSERT_EQ(archive_write_open_filename(a, path.c_str()), ARCHIVE_OK) << archive_error_string(a);
-  for (const Entry& e : entries) {
-    archive_entry* entry = archive_entry_new();
-    archive_entry_set_pathname(entry, e.name.c_str());
-    archive_entry_set_perm(entry, 0644);
-    if (e.type == Entry::Type::symlink) {
-      archive_entry_set_filetype(entry, AE_IFLNK);
-      archive_entry_set_symlink(entry, e.data.c_str());
-    } else if (e.type == Entry::Type::device) {
-      archive_entry_set_filetype(entry, AE_IFCHR);
-      archive_entry_set_rdevmajor(entry, 1);
-      archive_entry_set_rdevminor(entry, 3);
-    } else {
-      archive_entry_set_filetype(entry, AE_IFREG);
-      archive_entry_set_size(entry, static_cast<la_int64_t>(e.data.size()));
-    }
-    ASSERT_GE(archive_write_header(a, entry), ARCHIVE_WARN) << archive_error_string(a);
-    if (e.type == Entry::Type::file && !e.data.empty()) {
-      archive_write_data(a, e.data.data(), e.data.size());
-    }
-    archive_entry_free(entry);
-  }
-  ASSERT_EQ(archive_write_close(a), ARCHIVE_OK) << archive_error_string(a);
-  archive_write_free(a);
-}
+using Entry = ArchiveEntry;
 
 // The reference shaders as archive entries below `folder`.
 std::vector<Entry> reference_entries(const std::string& folder) {
