@@ -15,6 +15,14 @@ class SharedLibrary {
   // pointers into it until the process ends.
   explicit SharedLibrary(const char* soname);
 
+  // One of the harness's own plugins (OpenImageIO, OpenCV, libarchive live
+  // in them, so that a process that never needs them does not load them):
+  // `file_name` where plugin_path finds it (the variable `env` overrides),
+  // opened with RTLD_LOCAL, so that its symbols stay its own. `what` names
+  // it in the messages ("the image plugin").
+  static SharedLibrary plugin(const char* env, const char* file_name, const char* built,
+                              const std::string& what);
+
   bool loaded() const { return handle_ != nullptr; }
   // Why it could not be opened, or which function it lacks.
   const std::string& error() const { return error_; }
@@ -28,6 +36,7 @@ class SharedLibrary {
   }
 
  private:
+  SharedLibrary() = default;
   void* symbol(const char* name);
 
   void* handle_ = nullptr;

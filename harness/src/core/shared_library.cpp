@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include "shadergrade/files.hpp"
+
 namespace sg {
 
 SharedLibrary::SharedLibrary(const char* soname) : soname_(soname) {
@@ -10,6 +12,19 @@ SharedLibrary::SharedLibrary(const char* soname) : soname_(soname) {
     const char* why = dlerror();
     error_ = "cannot load " + soname_ + (why ? std::string(": ") + why : std::string());
   }
+}
+
+SharedLibrary SharedLibrary::plugin(const char* env, const char* file_name, const char* built,
+                                    const std::string& what) {
+  SharedLibrary library;
+  const std::string path = plugin_path(env, file_name, built);
+  library.soname_ = what + " " + path;
+  library.handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (library.handle_ == nullptr) {
+    const char* why = dlerror();
+    library.error_ = "cannot load " + library.soname_ + (why ? std::string(": ") + why : "");
+  }
+  return library;
 }
 
 void* SharedLibrary::symbol(const char* name) {

@@ -1,6 +1,5 @@
 #include "shadergrade/image.hpp"
 
-#include <dlfcn.h>
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -14,6 +13,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "shadergrade/shared_library.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -122,19 +123,13 @@ struct Codec {
 const Codec& codec() {
   static const Codec loaded = [] {
     Codec c;
-    const std::string path =
-        plugin_path("SHADERGRADE_OIIO_PLUGIN", kPluginName, SHADERGRADE_OIIO_PLUGIN);
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = dlerror();
-      c.error = "cannot load the image plugin " + path + (why ? std::string(": ") + why : "");
-      return c;
-    }
-    c.read = reinterpret_cast<Codec::Read>(dlsym(handle, "sg_oiio_read_rgb"));
-    c.write = reinterpret_cast<Codec::Write>(dlsym(handle, "sg_oiio_write_rgb"));
-    c.free = reinterpret_cast<Codec::Free>(dlsym(handle, "sg_oiio_free"));
+    SharedLibrary plugin = SharedLibrary::plugin("SHADERGRADE_OIIO_PLUGIN", kPluginName,
+                                                 SHADERGRADE_OIIO_PLUGIN, "the image plugin");
+    c.read = plugin.function<Codec::Read>("sg_oiio_read_rgb");
+    c.write = plugin.function<Codec::Write>("sg_oiio_write_rgb");
+    c.free = plugin.function<Codec::Free>("sg_oiio_free");
     if (!c.read || !c.write || !c.free) {
-      c.error = "the image plugin " + path + " lacks its entry points";
+      c.error = plugin.error();
       c.read = nullptr;
     }
     return c;

@@ -2,8 +2,6 @@
 // into heights (holes filled, slant removed, normalised).
 #include "shadergrade/stereo.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "shadergrade/files.hpp"
+#include "shadergrade/shared_library.hpp"
 #include "shadergrade/texture.hpp"
 #include "stereo/stereo_plugin.h"
 
@@ -33,18 +31,12 @@ struct Plugin {
 const Plugin& plugin() {
   static const Plugin loaded = [] {
     Plugin p;
-    const std::string path =
-        plugin_path("SHADERGRADE_STEREO_PLUGIN", kPluginName, SHADERGRADE_STEREO_PLUGIN);
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = dlerror();
-      p.error = "cannot load the stereo plugin " + path + (why ? std::string(": ") + why : "");
-      return p;
-    }
-    p.disparity = reinterpret_cast<SgStereoDisparity>(dlsym(handle, "sg_stereo_disparity"));
-    p.free = reinterpret_cast<SgStereoFree>(dlsym(handle, "sg_stereo_free"));
+    SharedLibrary plugin = SharedLibrary::plugin("SHADERGRADE_STEREO_PLUGIN", kPluginName,
+                                                 SHADERGRADE_STEREO_PLUGIN, "the stereo plugin");
+    p.disparity = plugin.function<SgStereoDisparity>("sg_stereo_disparity");
+    p.free = plugin.function<SgStereoFree>("sg_stereo_free");
     if (!p.disparity || !p.free) {
-      p.error = "the stereo plugin " + path + " lacks its entry points";
+      p.error = plugin.error();
       p.disparity = nullptr;
     }
     return p;

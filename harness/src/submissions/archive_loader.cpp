@@ -1,12 +1,10 @@
 // unpack_submission and write_zip as the rest of the harness calls them:
 // they open the archive plugin on first use and call its functions (see
 // archive_plugin.hpp for why archives live in a plugin).
-#include <dlfcn.h>
-
 #include <string>
 
 #include "archive_plugin.hpp"
-#include "shadergrade/files.hpp"
+#include "shadergrade/shared_library.hpp"
 
 namespace sg {
 
@@ -24,19 +22,12 @@ struct LoadedPlugin {
 const LoadedPlugin& plugin() {
   static const LoadedPlugin loaded = [] {
     LoadedPlugin p;
-    const std::string path =
-        plugin_path("SHADERGRADE_ARCHIVE_PLUGIN", kPluginName, SHADERGRADE_ARCHIVE_PLUGIN);
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = dlerror();
-      p.error = "cannot load the archive plugin " + path + (why ? std::string(": ") + why : "");
-      return p;
-    }
-    using Entry = const ArchiveFunctions* (*)();
-    const auto entry = reinterpret_cast<Entry>(dlsym(handle, "sg_archive_functions"));
+    SharedLibrary plugin = SharedLibrary::plugin("SHADERGRADE_ARCHIVE_PLUGIN", kPluginName,
+                                                 SHADERGRADE_ARCHIVE_PLUGIN, "the archive plugin");
+    const auto entry = plugin.function<decltype(&sg_archive_functions)>("sg_archive_functions");
     p.functions = entry ? entry() : nullptr;
     if (p.functions == nullptr || !p.functions->unpack || !p.functions->write) {
-      p.error = "the archive plugin " + path + " lacks its entry point";
+      p.error = plugin.loaded() && entry ? "the archive plugin has no functions" : plugin.error();
       p.functions = nullptr;
     }
     return p;
