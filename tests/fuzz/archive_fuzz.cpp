@@ -4,6 +4,8 @@
 // small so that one run stays fast, and the refusals of oversized entries
 // are reached with small inputs.
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -23,6 +25,12 @@ bool looks_like_tar_gz(const std::uint8_t* data, std::size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fs = std::filesystem;
+  // Without its plugin every input would be refused alike, and the fuzzer
+  // would pass having read nothing.
+  if (!sg::archive_plugin_error().empty()) {
+    std::fprintf(stderr, "%s\n", sg::archive_plugin_error().c_str());
+    std::abort();
+  }
   const fs::path& dir = sg::fuzz::scratch_dir("archive");
   sg::Submission s;
   s.kind = looks_like_tar_gz(data, size) ? sg::Submission::Kind::tar_gz : sg::Submission::Kind::zip;

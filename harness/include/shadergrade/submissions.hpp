@@ -118,6 +118,11 @@ Result<std::filesystem::path> unpack_submission(const Submission& s,
                                                 const std::filesystem::path& work_dir,
                                                 const UnpackLimits& limits = {});
 
+// Why archives cannot be read or written in this process (the archive
+// plugin that unpack_submission and write_zip open could not be loaded), or
+// empty when they can.
+const std::string& archive_plugin_error();
+
 // Writes every file below `folder` into the .zip `zip`, named relative to
 // the folder, in name order, with owner-executable files kept executable
 // (0755, else 0644) and no timestamps, so the same folder gives the same

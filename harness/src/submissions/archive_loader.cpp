@@ -37,6 +37,8 @@ const LoadedPlugin& plugin() {
 
 }  // namespace
 
+const std::string& archive_plugin_error() { return plugin().error; }
+
 Result<fs::path> unpack_submission(const Submission& s, const fs::path& work_dir,
                                    const UnpackLimits& limits) {
   const LoadedPlugin& p = plugin();
