@@ -36,7 +36,8 @@ TEST(ImageCache, BytesComeBackAsTheLevelsTheyHold) {
 
 TEST(ImageCache, FloatsComeBackExactlyAndATruncatedFileIsAMiss) {
   Image image(5, 4);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = 0.1f * i - 0.7f;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = 0.1f * static_cast<float>(i) - 0.7f;
   const fs::path file = scratch("floats.img");
   ASSERT_TRUE(write_cached_image(image, file, CacheFormat::floats));
   auto read = read_cached_image(file);
