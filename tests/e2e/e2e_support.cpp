@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 #include <random>
+#include <sstream>
 
 namespace sg {
 // Names a catalogue entry in test listings instead of dumping its bytes.
@@ -101,6 +102,14 @@ int occurrences(const std::string& text, const std::string& what) {
   int n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
+}
+
+std::map<std::string, std::string> csv_rows_by_first_field(const std::string& csv) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) out[line.substr(0, line.find(','))] = line;
+  return out;
 }
 
 void copy_shaders(const std::vector<std::filesystem::path>& from, const std::filesystem::path& to) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,9 @@ struct CommandResult {
 
 // How often `what` occurs in `text`.
 int occurrences(const std::string& text, const std::string& what);
+
+// The lines of a CSV (a gradebook, tasks.csv) by their first field.
+std::map<std::string, std::string> csv_rows_by_first_field(const std::string& csv);
 
 // Copies the files (not the folders) of each folder in turn into `to`,
 // later ones replacing earlier ones: a student made of the reference

@@ -91,15 +91,6 @@ std::string grade_args(const fs::path& submissions, const fs::path& out,
          std::to_string(time_limit) + " --out '" + out.string() + "' " + extra;
 }
 
-// The rows of a CSV by their first field.
-std::map<std::string, std::string> rows(const std::string& csv) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) out[line.substr(0, line.find(','))] = line;
-  return out;
-}
-
 class GradeCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -123,7 +114,7 @@ CommandResult* GradeCommand::first_ = nullptr;
 
 TEST_F(GradeCommand, GivesEveryStudentTheirVerdicts) {
   ASSERT_EQ(first_->exit_code, 0) << first_->output;
-  const auto book = rows(read_text(out_->path() / "gradebook.csv"));
+  const auto book = csv_rows_by_first_field(read_text(out_->path() / "gradebook.csv"));
   EXPECT_EQ(book.at("ID number"), "ID number,gouraud,phong,normalmap,gamma,total");
   EXPECT_EQ(book.at("alice"), "alice,10.00,10.00,10.00,10.00,40.00");
   EXPECT_EQ(book.at("fdoe"), "fdoe,10.00,10.00,10.00,10.00,40.00");
@@ -224,9 +215,9 @@ TEST_F(GradeCommand, ShardsTogetherGradeEveryoneOnceAndMergeToOneRun) {
   TempDir one, two;
   ASSERT_EQ(run_shadergrade(grade_args(batch_->path(), one.path(), "--shard 1/2")).exit_code, 0);
   ASSERT_EQ(run_shadergrade(grade_args(batch_->path(), two.path(), "--shard 2/2")).exit_code, 0);
-  auto a = rows(read_text(one.path() / "gradebook.csv"));
-  auto b = rows(read_text(two.path() / "gradebook.csv"));
-  const auto all = rows(read_text(out_->path() / "gradebook.csv"));
+  auto a = csv_rows_by_first_field(read_text(one.path() / "gradebook.csv"));
+  auto b = csv_rows_by_first_field(read_text(two.path() / "gradebook.csv"));
+  const auto all = csv_rows_by_first_field(read_text(out_->path() / "gradebook.csv"));
   EXPECT_EQ(a.size() + b.size(), all.size() + 1);  // both have a header
   for (const auto& [id, row] : all) {
     const bool in_a = a.count(id) > 0, in_b = b.count(id) > 0;
@@ -259,7 +250,7 @@ TEST(GradeCommandLimits, AShaderThatWouldExhaustMemoryIsAnErrorAndTheOthersAreGr
     TempDir run_out;
     CommandResult r = run_shadergrade(grade_args(batch.path(), run_out.path(), limit, 60));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto book = rows(read_text(run_out.path() / "gradebook.csv"));
+    const auto book = csv_rows_by_first_field(read_text(run_out.path() / "gradebook.csv"));
     EXPECT_EQ(book.at("judy"), "judy,10.00,10.00,10.00,10.00,40.00") << limit;
     EXPECT_EQ(book.at("grace"), "grace,10.00,0.00,10.00,10.00,30.00") << limit;
     const std::string tasks = read_text(run_out.path() / "tasks.csv");

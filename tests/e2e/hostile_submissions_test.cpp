@@ -39,14 +39,6 @@ std::vector<Entry> reference_entries(const std::string& folder) {
   return entries;
 }
 
-std::map<std::string, std::string> rows_by_id(const std::string& csv) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) out[line.substr(0, line.find(','))] = line;
-  return out;
-}
-
 std::vector<std::string> listing(const fs::path& root) {
   std::vector<std::string> out;
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
@@ -147,7 +139,7 @@ class HostileSubmissions : public ::testing::Test {
   static fs::path out() { return root_->path() / "grades"; }
   static std::string absolute_target() { return "/tmp/" + marker_ + "-absolute.frag"; }
   static std::string row(const std::string& entry_name) {
-    const auto rows = rows_by_id(*read_file(out() / "gradebook.csv"));
+    const auto rows = csv_rows_by_first_field(*read_file(out() / "gradebook.csv"));
     const auto it = rows.find(submission_id(entry_name));
     return it == rows.end() ? "(no row for " + submission_id(entry_name) + ")" : it->second;
   }
@@ -242,7 +234,7 @@ TEST_F(HostileSubmissions, OddNamesAreGradedUnderSafeIds) {
 TEST_F(HostileSubmissions, ALoneFileAndDuplicateIdsAreAllInTheGradebook) {
   EXPECT_EQ(row("mallory.frag"), "mallory.frag,0.00,0.00,0.00,0.00,0.00");
   EXPECT_NE(tasks_csv().find("a single file, not a folder"), std::string::npos);
-  const auto rows = rows_by_id(*read_file(out() / "gradebook.csv"));
+  const auto rows = csv_rows_by_first_field(*read_file(out() / "gradebook.csv"));
   EXPECT_EQ(rows.at("jdoe"), "jdoe,10.00,10.00,10.00,10.00,40.00");
   EXPECT_EQ(rows.at("jdoe-2"), "jdoe-2,10.00,10.00,10.00,10.00,40.00");
   EXPECT_NE(result_->output.find("\"jdoe\" and \"jdoe.zip\" both have the submission id \"jdoe\""),

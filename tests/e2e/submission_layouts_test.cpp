@@ -54,14 +54,6 @@ std::string windows(const std::string& text) {
   return out;
 }
 
-std::map<std::string, std::string> rows_by_id(const std::string& csv) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) out[line.substr(0, line.find(','))] = line;
-  return out;
-}
-
 class SubmissionLayouts : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -133,7 +125,7 @@ class SubmissionLayouts : public ::testing::Test {
   static fs::path submissions() { return root_->path() / "submissions"; }
   static fs::path out() { return root_->path() / "grades"; }
   static std::string row(const std::string& id) {
-    const auto rows = rows_by_id(*read_file(out() / "gradebook.csv"));
+    const auto rows = csv_rows_by_first_field(*read_file(out() / "gradebook.csv"));
     const auto it = rows.find(id);
     return it == rows.end() ? "(no row for " + id + ")" : it->second;
   }
