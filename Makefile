@@ -18,7 +18,14 @@ FUZZERS := spec archive glsl image
 UNIT_TESTS := core protocol lang submissions image compare mesh glsl render texture lean uvspace normalbake stereo preview spec contract pipeline report calibrate scaffold batch
 # Leaks inside the uninstrumented libraries are theirs (tests/sanitize/lsan.supp);
 # UB aborts at the first report (-fno-sanitize-recover), with a stack.
-SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+# intercept_tls_get_addr=0: with __tls_get_addr intercepted, the runtime of
+# clang 14 records a nonsense range for a dynamic TLS block of a library that
+# EGL loads, and LeakSanitizer's tracer then dies reading it at exit ("Tracer
+# caught signal 11"; one run in three of an EGL render test on a loaded
+# machine). Without it the dynamic TLS of dlopened libraries is no root of the
+# leak scan; the static TLS of the program and the libraries it links still is.
+ASAN_SETTINGS := detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
+SANITIZER_ENV := ASAN_OPTIONS=$(ASAN_SETTINGS):intercept_tls_get_addr=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
