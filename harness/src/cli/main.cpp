@@ -6,9 +6,31 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli_common.hpp"
+
+namespace {
+
+using AddCommand = sg::cli::Command (*)(CLI::App&);
+
+struct NamedCommand {
+  std::string_view name;  // as the command registers itself
+  AddCommand add;
+};
+
+// In the order `--help` lists them.
+constexpr NamedCommand kCommands[] = {
+    {"check", sg::cli::add_check_command},       {"bake", sg::cli::add_bake_command},
+    {"compare", sg::cli::add_compare_command},   {"calibrate", sg::cli::add_calibrate_command},
+    {"grade", sg::cli::add_grade_command},       {"merge", sg::cli::add_merge_command},
+    {"kit", sg::cli::add_kit_command},           {"view", sg::cli::add_view_command},
+    {"validate", sg::cli::add_validate_command}, {"normalmap", sg::cli::add_normalmap_command},
+    {"lean", sg::cli::add_lean_command},         {"new-sheet", sg::cli::add_new_sheet_command},
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Each scene allocates and frees images of several megabytes. By default
@@ -23,14 +45,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("shadergrade ") + SHADERGRADE_VERSION);
 
-  const std::vector<sg::cli::Command> commands = {
-      sg::cli::add_check_command(app),    sg::cli::add_bake_command(app),
-      sg::cli::add_compare_command(app),  sg::cli::add_calibrate_command(app),
-      sg::cli::add_grade_command(app),    sg::cli::add_merge_command(app),
-      sg::cli::add_kit_command(app),      sg::cli::add_view_command(app),
-      sg::cli::add_validate_command(app), sg::cli::add_normalmap_command(app),
-      sg::cli::add_lean_command(app),     sg::cli::add_new_sheet_command(app),
-  };
+  // Setting up all twelve commands' options takes a millisecond, a twentieth
+  // of a `compare`: when the first argument names a command, only that one
+  // is set up. Anything else (--help, --version, a misspelt command) gets
+  // them all, for the listing and the suggestions.
+  std::vector<sg::cli::Command> commands;
+  const std::string_view first = argc > 1 ? argv[1] : "";
+  for (const NamedCommand& named : kCommands) {
+    if (named.name == first) commands.push_back(named.add(app));
+  }
+  if (commands.empty()) {
+    for (const NamedCommand& named : kCommands) commands.push_back(named.add(app));
+  }
 
   if (argc == 1) {
     std::cout << app.help();
