@@ -46,5 +46,33 @@ TEST(Startup, ACheckOpensTheRenderer) {
   EXPECT_EQ(output.find("libglfw"), std::string::npos);
 }
 
+// Only the command named first sets up its options (main.cpp); the listing
+// still has every command, and each answers to the name it is listed by.
+TEST(Startup, EveryCommandIsListedAndAnswersToItsName) {
+  const std::vector<std::string> names = {"check",    "bake",      "compare", "calibrate",
+                                          "grade",    "merge",     "kit",     "view",
+                                          "validate", "normalmap", "lean",    "new-sheet"};
+  const CommandResult help = run_shadergrade("--help");
+  for (const std::string& name : names) {
+    EXPECT_NE(help.output.find("\n  " + name + " "), std::string::npos) << name << help.output;
+    const CommandResult own = run_shadergrade(name + " --help");
+    EXPECT_EQ(own.exit_code, 0) << name << ":\n" << own.output;
+    EXPECT_NE(own.output.find("shadergrade " + name + " [OPTIONS]"), std::string::npos)
+        << name << ":\n"
+        << own.output;
+  }
+}
+
+TEST(Startup, AMisspeltCommandIsAUsageErrorNamingTheNearestOne) {
+  const CommandResult r = run_shadergrade("chekc --task phong");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'chekc' is not a shadergrade command; did you mean 'check'?"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("new-sheet"), std::string::npos) << r.output;
+  // An option where the command should be is still CLI11's to answer.
+  EXPECT_EQ(run_shadergrade("--nonsense").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace sg::e2e

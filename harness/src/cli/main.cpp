@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "shadergrade/text.hpp"
 
 namespace {
 
@@ -47,12 +48,21 @@ int main(int argc, char** argv) {
 
   // Setting up all twelve commands' options takes a millisecond, a twentieth
   // of a `compare`: when the first argument names a command, only that one
-  // is set up. Anything else (--help, --version, a misspelt command) gets
-  // them all, for the listing and the suggestions.
+  // is set up; --help and --version get them all, for the listing.
   std::vector<sg::cli::Command> commands;
   const std::string_view first = argc > 1 ? argv[1] : "";
   for (const NamedCommand& named : kCommands) {
     if (named.name == first) commands.push_back(named.add(app));
+  }
+  if (commands.empty() && !first.empty() && first.front() != '-') {
+    // Not a command: CLI11 would only say that one is required.
+    std::vector<std::string> names;
+    for (const NamedCommand& named : kCommands) names.emplace_back(named.name);
+    std::cerr << "error: '" << first << "' is not a shadergrade command";
+    if (const std::string guess = sg::closest_name(first, names); !guess.empty())
+      std::cerr << "; did you mean '" << guess << "'?";
+    std::cerr << "\nThe commands: " << sg::join_names(names) << " ('shadergrade --help').\n";
+    return sg::cli::kExitSetup;
   }
   if (commands.empty()) {
     for (const NamedCommand& named : kCommands) commands.push_back(named.add(app));
