@@ -135,6 +135,28 @@ TEST(CheckWatch, ChecksAgainTheTaskWhoseShaderIsSavedAndEndsOnQ) {
   EXPECT_EQ(watch.exit_code(), 0);
 }
 
+// A repository checked out whole: the files are two folders down, and a
+// save there is seen as a save of its task.
+TEST(CheckWatch, SeesSavesInTheFolderBelowWhereTheFilesWereFound) {
+  TempDir dir;
+  const fs::path checkout = dir.path() / "shadergrade-main";
+  const fs::path files = checkout / "student" / "sheet1";
+  copy_shaders({reference1_dir()}, files);
+  Watch watch(checkout, dir.path() / "out");
+  const std::string first = watch.until(kPrompt);
+  EXPECT_NE(first.find("total  40 / 40 points"), std::string::npos) << first;
+
+  const auto blinn = reference1_dir() / "mistakes/phong/blinn/phong.frag";
+  fs::copy_file(blinn, files / "phong.frag", fs::copy_options::overwrite_existing);
+  const std::string failed = watch.until(kPrompt);
+  EXPECT_NE(failed.find("checked again: phong ("), std::string::npos) << failed;
+  EXPECT_NE(failed.find("phong      FAIL"), std::string::npos) << failed;
+  EXPECT_NE(failed.find("total  30 / 40 points"), std::string::npos) << failed;
+
+  watch.type("q");
+  EXPECT_EQ(watch.exit_code(), 1);
+}
+
 TEST(CheckWatch, EndsWithTheLastVerdictWhenItsInputEnds) {
   TempDir dir;
   const fs::path student = dir.path() / "student";

@@ -4,7 +4,8 @@
 // compiles, renders and comparisons: its backend, the references and the
 // unchanged tasks' results stay.
 //
-// The student's folder is watched with inotify. An editor's save is one or
+// The student's folder is watched with inotify, and with it each folder
+// below where a task's files were found. An editor's save is one or
 // more events (a write, or a new file renamed over the old one); those that
 // arrive within a short settle time are taken together, mapped to the tasks
 // whose shader files they name, and only those tasks are checked again.
@@ -79,6 +80,25 @@ bool read_events(SaveWatch& watch, const SheetSpec& sheet, const std::vector<std
   return ok;
 }
 
+// Adds to the watch the folders below the student's where the selected
+// tasks' files are (find_task_files, as the check finds them): a repository
+// checked out whole keeps them in student/<sheet>/, and a save there is a
+// save of the task. Looked for again after each check, so a folder the
+// student moves the files into is watched from the next save on.
+void watch_task_folders(SaveWatch& watch, const SheetSpec& sheet, const fs::path& student,
+                        const std::vector<std::string>& selected) {
+  for (const TaskSpec& task : sheet.tasks) {
+    if (!selected.empty() &&
+        std::find(selected.begin(), selected.end(), task.id) == selected.end()) {
+      continue;
+    }
+    for (const TaskFilePlace& place :
+         find_task_files(student, task.vertex_file, task.fragment_file, sheet.id)) {
+      if (!place.relative.empty()) watch.also(place.folder);
+    }
+  }
+}
+
 // The tasks of `fresh` replace theirs in `last`, in the sheet's order.
 void merge(CheckResult& last, CheckResult fresh) {
   for (TaskResult& task : fresh.tasks) {
@@ -108,6 +128,7 @@ class Session {
     }
     const int fd = watch.fd();
     last_ = checked(run_.tasks, settled);
+    watch_task_folders(watch, grader_.sheet(), run_.student, run_.tasks);
     show({});
     explain(last_);
     for (bool watching = true; watching;) {
@@ -127,6 +148,7 @@ class Session {
         if (changed.empty()) continue;
         const std::vector<std::string> tasks(changed.begin(), changed.end());
         CheckResult fresh = checked(tasks, {});
+        watch_task_folders(watch, grader_.sheet(), run_.student, run_.tasks);
         merge(last_, fresh);
         show(changed);
         explain(fresh);

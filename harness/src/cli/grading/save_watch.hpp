@@ -1,10 +1,12 @@
-// The saves of the files in one folder, seen with inotify as they happen:
+// The saves of the files in a folder (and any folders added to the watch),
+// seen with inotify as they happen:
 // what `check --watch` and `view` wait on. An editor saves in place (a
 // write, then the file is closed) or writes a new file aside and renames it
 // over the old one (after moving the old one away, or not); either way the
 // folder's descriptor becomes readable within a millisecond of the save.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -30,6 +32,11 @@ class SaveWatch {
   SaveWatch(const SaveWatch&) = delete;
   SaveWatch& operator=(const SaveWatch&) = delete;
 
+  // Watches `folder` as well, for a submission whose files lie below its
+  // top; false when it cannot be watched (the others still are). A folder
+  // watched already is not added twice.
+  bool also(const std::filesystem::path& folder);
+
   // Whether the folder is watched; if not, error() says why.
   bool ok() const { return fd_ >= 0; }
   const std::string& error() const { return error_; }
@@ -39,12 +46,14 @@ class SaveWatch {
   // Reads every waiting event and adds the names of the files they concern;
   // false when the descriptor failed.
   bool read(std::set<std::string>& names);
-  // Whether the kernel ended the watch (the folder was deleted, or its file
-  // system unmounted): no event comes any more.
+  // Whether the kernel ended the watch of the first folder (it was deleted,
+  // or its file system unmounted): no event comes from it any more.
   bool ended() const { return ended_; }
 
  private:
   int fd_ = -1;
+  int top_ = -1;  // the first folder's watch
+  std::uint32_t mask_ = 0;
   bool ended_ = false;
   std::string error_;
 };
