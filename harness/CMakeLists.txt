@@ -39,6 +39,10 @@ endfunction()
 sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 sg_module(protocol DEPS nlohmann_json::nlohmann_json)
 sg_module(submissions DEPS sg_core ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::ARCHIVE)
+if(TARGET sg_submissions_tests)
+  # The tests write their archives with the writer the end-to-end tests use.
+  target_include_directories(sg_submissions_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 # Reading and writing archives lives in a plugin that sg_submissions opens on
 # first use (src/submissions/archive_plugin.hpp): linked directly, libarchive
 # and its nine libraries cost every process 2 ms at start-up. The plugin has

@@ -7,6 +7,8 @@ if(SHADERGRADE_E2E_TESTS)
   target_link_libraries(shadergrade_e2e_tests PRIVATE shadergrade_lib GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json PkgConfig::ARCHIVE)  # the tests write archives themselves
   target_compile_options(shadergrade_e2e_tests PRIVATE ${SHADERGRADE_WARNINGS})
+  # What the unit tests share with these (support/: the archive writer).
+  target_include_directories(shadergrade_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(shadergrade_e2e_tests PRIVATE
     SHADERGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADERGRADE_BINARY="$<TARGET_FILE:shadergrade>"

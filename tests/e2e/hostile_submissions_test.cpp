@@ -26,7 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using Entry = ArchiveEntry;
+using Entry = test_support::ArchiveEntry;
+using test_support::write_archive;
 
 // The reference shaders as archive entries below `folder`.
 std::vector<Entry> reference_entries(const std::string& folder) {

@@ -20,7 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using Entry = ArchiveEntry;
+using Entry = test_support::ArchiveEntry;
+using test_support::write_archive;
 
 // The Sheet 1 reference shaders, by file name.
 std::map<std::string, std::string> reference_files() {

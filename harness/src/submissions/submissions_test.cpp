@@ -1,7 +1,5 @@
 #include "shadergrade/submissions.hpp"
 
-#include <archive.h>
-#include <archive_entry.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <random>
 
+#include "crafted_archive.hpp"
 #include "shadergrade/files.hpp"
 
 namespace sg {
@@ -38,12 +37,7 @@ void write(const fs::path& file, std::string_view bytes) {
   ASSERT_TRUE(write_file_atomically(file, {bytes}).empty()) << file;
 }
 
-// One entry of a test archive; what an honest or a hostile student might pack.
-struct Entry {
-  enum class Type { file, folder, symlink, hardlink, device, fifo } type = Type::file;
-  std::string name;
-  std::string data;  // file bytes, or the link target
-};
+using Entry = test_support::ArchiveEntry;
 Entry file(std::string name, std::string data) {
   return {Entry::Type::file, std::move(name), std::move(data)};
 }
@@ -56,56 +50,11 @@ std::string numbered(std::string prefix, int i) {
   return prefix;
 }
 
-// Writes a real archive with libarchive's write API, so the reader is tested
-// against what the library itself (like bsdtar and most zip tools) produces.
 void write_archive(const fs::path& path, Submission::Kind kind, const std::vector<Entry>& entries) {
-  archive* a = archive_write_new();
-  if (kind == Submission::Kind::zip) {
-    ASSERT_EQ(archive_write_set_format_zip(a), ARCHIVE_OK);
-  } else {
-    ASSERT_EQ(archive_write_set_format_pax_restricted(a), ARCHIVE_OK);
-    ASSERT_EQ(archive_write_add_filter_gzip(a), ARCHIVE_OK);
-  }
-  ASSERT_EQ(archive_write_open_filename(a, path.c_str()), ARCHIVE_OK) << archive_error_string(a);
-  for (const Entry& e : entries) {
-    archive_entry* entry = archive_entry_new();
-    archive_entry_set_pathname(entry, e.name.c_str());
-    archive_entry_set_perm(entry, 0644);
-    switch (e.type) {
-      case Entry::Type::file:
-        archive_entry_set_filetype(entry, AE_IFREG);
-        archive_entry_set_size(entry, static_cast<la_int64_t>(e.data.size()));
-        break;
-      case Entry::Type::folder:
-        archive_entry_set_filetype(entry, AE_IFDIR);
-        archive_entry_set_perm(entry, 0755);
-        break;
-      case Entry::Type::symlink:
-        archive_entry_set_filetype(entry, AE_IFLNK);
-        archive_entry_set_symlink(entry, e.data.c_str());
-        break;
-      case Entry::Type::hardlink:
-        archive_entry_set_filetype(entry, AE_IFREG);
-        archive_entry_set_hardlink(entry, e.data.c_str());
-        break;
-      case Entry::Type::device:
-        archive_entry_set_filetype(entry, AE_IFCHR);
-        archive_entry_set_rdevmajor(entry, 1);
-        archive_entry_set_rdevminor(entry, 3);
-        break;
-      case Entry::Type::fifo:
-        archive_entry_set_filetype(entry, AE_IFIFO);
-        break;
-    }
-    ASSERT_GE(archive_write_header(a, entry), ARCHIVE_WARN) << archive_error_string(a);
-    if (e.type == Entry::Type::file && !e.data.empty()) {
-      ASSERT_EQ(archive_write_data(a, e.data.data(), e.data.size()),
-                static_cast<la_ssize_t>(e.data.size()));
-    }
-    archive_entry_free(entry);
-  }
-  ASSERT_EQ(archive_write_close(a), ARCHIVE_OK) << archive_error_string(a);
-  archive_write_free(a);
+  test_support::write_archive(path,
+                              kind == Submission::Kind::zip ? test_support::ArchiveFormat::zip
+                                                            : test_support::ArchiveFormat::tar_gz,
+                              entries);
 }
 
 Submission archive_submission(const fs::path& dir, const std::string& name,
