@@ -54,7 +54,8 @@ std::optional<Image> read_cached_image(const fs::path& path) {
       size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384) {
     return std::nullopt;
   }
-  Image image(size[0], size[1]);
+  // Unfilled, as png::read's: both formats below write every value.
+  Image image(size[0], size[1], Image::Unfilled{});
   if (std::memcmp(magic, kFloatMagic, sizeof magic) == 0) {
     if (!in.read(reinterpret_cast<char*>(image.pixels.data()),
                  static_cast<std::streamsize>(image.pixels.size() * sizeof(float)))) {
