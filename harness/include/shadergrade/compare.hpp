@@ -123,6 +123,17 @@ ImageRelation relate_images(const Image& reference, const Image& test);
 enum class GlobalChange { none, intensity, tint, power };
 GlobalChange global_change(const ImageRelation& relation);
 
+// What the reports describe a failing scene by, beside the FLIP numbers:
+// the whole image's relation to the reference and what became of the
+// highlight. A check describes each failing scene in three to five reports
+// (terminal, HTML, Gradescope, JUnit, ...), and measuring takes milliseconds,
+// so it is measured once (measure_differences in report.hpp).
+struct DifferenceMeasures {
+  ImageRelation relation;
+  HighlightChange highlight;
+};
+DifferenceMeasures measure_difference(const Image& reference, const Image& test);
+
 // Whether the test image is the reference darkened by a falloff with a
 // distance known per pixel (the distance to the light, say): the ratio of
 // their luminances fitted as 1 / (a + b d + c d^2) over the well-lit pixels

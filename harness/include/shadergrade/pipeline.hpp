@@ -61,6 +61,9 @@ struct SceneResult {
   std::shared_ptr<const Image> reference;
   std::string reference_origin;         // "rendered", "cached" or "baked"
   std::optional<MistakeMatch> mistake;  // for a failing scene, when one matches
+  // For a failing scene with its reference, once measure_differences has run;
+  // describe_difference measures for itself without it.
+  std::optional<DifferenceMeasures> measures;
 };
 
 // For each scene whose match has others that draw the same there, chooses

@@ -30,6 +30,11 @@ enum class ImagePolicy { failing, all, none };
 Diagnostics write_scene_images(const CheckResult& result, const std::filesystem::path& out_dir,
                                ImagePolicy policy, ImageIndex& index);
 
+// Measures every failing scene that has its reference (SceneResult::measures),
+// two scenes at a time, so that the reports written next describe each from
+// one measurement.
+void measure_differences(CheckResult& result);
+
 // One or two sentences on how a failing render differs: how much of the
 // image, where, brighter or darker, which channel; in `language` ("de").
 std::string describe_difference(const SceneResult& scene, const Tolerance& tolerance,

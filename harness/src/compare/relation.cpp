@@ -348,4 +348,8 @@ GainFit fit_light_gain(const Image& reference, const Image& test) {
   return fit;
 }
 
+DifferenceMeasures measure_difference(const Image& reference, const Image& test) {
+  return {relate_images(reference, test), compare_highlights(reference, test)};
+}
+
 }  // namespace sg

@@ -4,7 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -133,6 +135,32 @@ Diagnostics write_scene_images(const CheckResult& result, const fs::path& out_di
   return diagnostics;
 }
 
+void measure_differences(CheckResult& result) {
+  std::vector<SceneResult*> failing;
+  for (auto& task : result.tasks) {
+    for (auto& scene : task.scenes) {
+      if (scene.rendered && !scene.passed && scene.reference && !scene.measures)
+        failing.push_back(&scene);
+    }
+  }
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < failing.size(); i = next++) {
+      failing[i]->measures = measure_difference(*failing[i]->reference, failing[i]->student);
+    }
+  };
+  std::thread helper;
+  if (failing.size() > 1) {
+    try {
+      helper = std::thread(worker);
+    } catch (const std::system_error&) {
+      // no thread to be had (a sandbox's limit): this one measures them all
+    }
+  }
+  worker();
+  if (helper.joinable()) helper.join();
+}
+
 namespace {
 
 // What happened to the specular highlight, as sentences, or "" when the
@@ -140,9 +168,7 @@ namespace {
 // its own: a dimmer highlight of the right shape is "dimmer", not
 // "narrower" (its shape is taken at its own brightness), and it has moved
 // only when its centre has.
-std::string describe_highlight(const SceneResult& scene, const lang::Catalogue& w) {
-  if (!scene.reference) return "";
-  const HighlightChange h = compare_highlights(*scene.reference, scene.student);
+std::string describe_highlight(const HighlightChange& h, const lang::Catalogue& w) {
   if (!h.has_highlight) return "";
   const double ref = static_cast<double>(h.reference.pixels);
   const double radius = std::sqrt(ref / 3.14159265358979);
@@ -270,16 +296,14 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
   }
   // A change of the whole image explains its highlight too, so the
   // highlight is described only when no such change is found.
-  GlobalChange change = GlobalChange::none;
-  ImageRelation relation;
+  // Without its reference (a concealed hidden scene) only the numbers are told.
   if (scene.reference) {
-    relation = relate_images(*scene.reference, scene.student);
-    change = global_change(relation);
-  }
-  if (change != GlobalChange::none) {
-    out += describe_global_change(relation, change, w);
-  } else {
-    out += describe_highlight(scene, w);
+    std::optional<DifferenceMeasures> measured;
+    if (!scene.measures) measured = measure_difference(*scene.reference, scene.student);
+    const DifferenceMeasures& m = scene.measures ? *scene.measures : *measured;
+    const GlobalChange change = global_change(m.relation);
+    out += change != GlobalChange::none ? describe_global_change(m.relation, change, w)
+                                        : describe_highlight(m.highlight, w);
   }
   if (!c.mean_ok) {
     out += w("difference.mean_over", {{"mean", format("%.3f", c.stats.mean)},

@@ -134,6 +134,35 @@ std::shared_ptr<const Image> spot(double cx, double cy, double r) {
   return im;
 }
 
+// measure_differences measures the failing scenes that have their
+// reference, and the reports describe them from those measures alone.
+TEST(DescribeDifference, FailingScenesAreMeasuredOnceAndDescribedFromTheMeasures) {
+  CheckResult result;
+  TaskResult task;
+  SceneResult wide = failing_scene(0.1, {20, 20, 80, 80});
+  wide.reference = spot(50, 50, 4);
+  wide.student = *spot(50, 50, 9);
+  const std::string unmeasured = describe_difference(wide, {});
+  SceneResult passing = wide;
+  passing.passed = true;
+  SceneResult concealed = wide;
+  concealed.reference.reset();
+  task.scenes = {wide, passing, concealed};
+  result.tasks.push_back(task);
+
+  measure_differences(result);
+  std::vector<SceneResult>& scenes = result.tasks[0].scenes;
+  ASSERT_TRUE(scenes[0].measures.has_value());
+  EXPECT_FALSE(scenes[1].measures.has_value());
+  EXPECT_FALSE(scenes[2].measures.has_value());
+  EXPECT_EQ(describe_difference(scenes[0], {}), unmeasured);
+  ASSERT_NE(unmeasured.find("The highlight is wider"), std::string::npos) << unmeasured;
+  // What is described is what was measured, not measured again.
+  scenes[0].measures->highlight.has_highlight = false;
+  EXPECT_EQ(describe_difference(scenes[0], {}).find("highlight"), std::string::npos)
+      << describe_difference(scenes[0], {});
+}
+
 TEST(DescribeDifference, SaysWhatHappenedToTheHighlight) {
   SceneResult wide = failing_scene(0.1, {20, 20, 80, 80});
   wide.reference = spot(50, 50, 4);

@@ -172,6 +172,8 @@ int check_student(Grader& grader, const CheckRun& run) {
   // follows may conceal the hidden ones.
   nlohmann::json grades = check_result_json(result);
   if (run.conceal_hidden) conceal_hidden_scenes(result);
+  // Each report below describes the failing scenes; they are measured once.
+  measure_differences(result);
 
   ImageIndex images;
   Diagnostics written = write_scene_images(result, run.out, image_policy(run), images);
