@@ -158,7 +158,10 @@ class GlBackend final : public Backend {
   std::vector<TextureEntry> textures_;
   std::uint64_t tick_ = 0;  // for least-recently-used eviction
 
-  std::vector<float> readback_;
+  // What glReadPixels fills, 4 MiB a 512x512 render: on huge pages and
+  // never zeroed (ReadPixels writes all of it), as a fresh process's first
+  // render would otherwise fault in a thousand small pages.
+  FloatBuffer readback_;
   std::vector<unsigned char> texels_;
   std::vector<std::uint16_t> texels16_;
   Stats stats_;
