@@ -94,6 +94,7 @@ void clamp_to_unit(Image& image);
 
 // Rounds every channel to the nearest multiple of 1/255 (what an 8-bit target stores).
 void quantize_to_8bit(Image& image);
+void quantize_to_8bit(float* values, std::size_t count);
 
 // A value as a display shows it: clamped to [0, 1], and NaN, which no
 // display can show, to 0 (written so that every comparison with NaN fails

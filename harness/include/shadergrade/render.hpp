@@ -78,6 +78,11 @@ struct DrawCall {
   int height = 512;
   glm::vec3 clear_color{0.0f};
   bool cull_back_faces = false;
+  // The image comes back rounded to 8-bit levels, as quantize_to_8bit
+  // rounds it (what an 8-bit display shows); a backend does it as it reads
+  // the pixels back, while each row is in cache, rather than in a pass of
+  // its own over the whole image.
+  bool to_8bit_levels = false;
 };
 
 using ProgramId = int;

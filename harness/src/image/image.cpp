@@ -212,14 +212,14 @@ void clamp_to_unit(Image& image) {
   for (float& v : image.pixels) v = display_value(v);
 }
 
-void quantize_to_8bit(Image& image) {
+void quantize_to_8bit(Image& image) { quantize_to_8bit(image.pixels.data(), image.pixels.size()); }
+
+void quantize_to_8bit(float* v, std::size_t n) {
   // Clamped first: an 8-bit target cannot hold values outside [0, 1] either.
   // Every render of a check passes through here. GCC keeps the clamp's
   // NaN-exact comparisons as branches, one pass per value; four at a time,
   // the same steps as nearest_8bit_level take a quarter of the time, and
   // give the same floats (tested against it bit for bit).
-  float* v = image.pixels.data();
-  const std::size_t n = image.pixels.size();
   std::size_t i = 0;
 #if defined(__SSE2__)
   const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);

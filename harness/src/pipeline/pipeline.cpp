@@ -480,12 +480,10 @@ Result<Image> Grader::draw(const TaskSpec& task, ProgramId program, const SceneS
   }
   auto call = call_for(scene, task.fullscreen);
   if (!call) return call.diagnostics();
-  auto image = passes.empty() ? (*b)->draw(program, *call)
-                              : (*b)->draw_passes(passes, program, *call);
   // What an 8-bit display shows: the written PNGs then hold exactly what was
   // compared, so `shadergrade compare` on them reproduces the verdict.
-  if (image) quantize_to_8bit(*image);
-  return image;
+  call->to_8bit_levels = true;
+  return passes.empty() ? (*b)->draw(program, *call) : (*b)->draw_passes(passes, program, *call);
 }
 
 Result<Image> Grader::render(const TaskSpec& task, const SceneSpec& scene,

@@ -105,6 +105,7 @@ class FakeBackend final : public Backend {
         p[2] = static_cast<float>(x + y) / static_cast<float>(call.width + call.height);
       }
     }
+    if (call.to_8bit_levels) quantize_to_8bit(image);
     return image;
   }
 

@@ -1127,6 +1127,7 @@ Result<Image> GlBackend::draw_passes(const std::vector<RenderPass>& passes, Prog
         dst[3 * x + c] = display_value(v);
       }
     }
+    if (call.to_8bit_levels) quantize_to_8bit(dst, w * 3);
   }
   if (non_finite > 0) {
     diagnostics.warning({}, 0,

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -213,6 +214,41 @@ TEST_P(BackendTest, ColoursAreClampedToTheUnitRange) {
   const Result<Image> image = backend_->draw(program, call);
   ASSERT_TRUE(image.ok()) << image.diagnostics().to_string();
   EXPECT_TRUE(same_color(*image, 1, 1, {1.0f, 0.0f, 0.125f})) << color_at(*image, 1, 1);
+  backend_->release_program(program);
+}
+
+// Rounded as it is read back, an image is what quantize_to_8bit makes of the
+// same draw unrounded, bit for bit: over fine steps between the levels (the
+// halves among them), outside [0, 1] and NaN, and in the last column, which
+// the read-back converts on its own.
+TEST_P(BackendTest, ARenderRoundedAsItIsReadIsTheUnroundedOneQuantized) {
+  const ProgramId program = build(R"(#version 330 core
+uniform float uZero;
+layout(location = 0) out vec4 fragColor;
+void main() {
+  float i = floor(gl_FragCoord.y) * 61.0 + floor(gl_FragCoord.x);
+  float v = i / (61.0 * 17.0) * 1.2 - 0.1;
+  fragColor = vec4(v, (floor(i / 2.0) + 0.5) / 255.0, i == 7.0 ? uZero / uZero : 1.0 - v, 1.0);
+}
+)");
+  const Mesh quad = full_screen_quad();
+  DrawCall call;
+  call.mesh = &quad;
+  call.width = 61;
+  call.height = 17;
+  call.uniforms = {{"uZero", 0.0f}};
+  Result<Image> unrounded = backend_->draw(program, call);
+  call.to_8bit_levels = true;
+  const Result<Image> rounded = backend_->draw(program, call);
+  ASSERT_TRUE(unrounded.ok()) << unrounded.diagnostics().to_string();
+  ASSERT_TRUE(rounded.ok()) << rounded.diagnostics().to_string();
+  Image expected = *unrounded;
+  quantize_to_8bit(expected);
+  ASSERT_NE(expected.pixels, unrounded->pixels);  // the draw has values between the levels
+  ASSERT_EQ(rounded->pixels.size(), expected.pixels.size());
+  EXPECT_EQ(std::memcmp(rounded->pixels.data(), expected.pixels.data(),
+                        expected.pixels.size() * sizeof(float)),
+            0);
   backend_->release_program(program);
 }
 
