@@ -3,6 +3,7 @@
 // sheet's own names (spec.hpp, Contract). The harness spells none of them.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct MadeTexture {
   Image base;
   std::vector<Image> levels;
   std::map<std::string, float> values;
+  // The content hash of base and levels, taken once when made: a render's
+  // backend keys its uploaded textures by it (TextureBinding::texel_hash).
+  std::uint64_t texel_hash = 0;
 };
 
 // The textures of `settings` made from a scene's images (by image id; an

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -47,6 +48,10 @@ struct TextureBinding {
   // set. Each level is max(1, floor(previous / 2)) in each dimension; the
   // chain may stop before 1x1 (GL_TEXTURE_MAX_LEVEL is then n).
   const std::vector<Image>* levels = nullptr;
+  // The content hash of the image and `levels`, where the caller took it
+  // once (MadeTexture::texel_hash); 0: the backend hashes them on each draw,
+  // some milliseconds for a large texture with its mip chain.
+  std::uint64_t texel_hash = 0;
 };
 
 // Which of a Vertex's fields feeds an attribute location.

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "shadergrade/lean.hpp"
+#include "shadergrade/text.hpp"
 
 namespace sg {
 
@@ -116,6 +117,16 @@ std::map<std::string, MadeTexture> make_textures(const TextureSettings& settings
       made[recipe.sampler] = std::move(texture);
     }
   }
+  for (auto& [sampler, texture] : made) {
+    std::uint64_t hash = content_hash(texture.base.pixels.data(),
+                                      texture.base.pixels.size() * sizeof(float));
+    for (const Image& level : texture.levels) {
+      const int size[2] = {level.width, level.height};
+      hash = content_hash(size, sizeof size, hash);
+      hash = content_hash(level.pixels.data(), level.pixels.size() * sizeof(float), hash);
+    }
+    texture.texel_hash = hash;
+  }
   return made;
 }
 
@@ -132,6 +143,7 @@ std::vector<TextureBinding> texture_bindings(const TextureSettings& settings,
     binding.repeat = recipe.repeat;
     binding.bits = recipe.bits;
     binding.srgb = recipe.srgb;
+    binding.texel_hash = it->second.texel_hash;
     if (recipe.make != "image") binding.levels = &it->second.levels;
     bindings.push_back(binding);
   }

@@ -195,12 +195,18 @@ unsigned short to_unorm16(float value) {
 }
 
 // The cache key of a texture: its texels and everything else that changes
-// what the GL texture holds (format, supplied levels).
+// what the GL texture holds (format, supplied levels). A hash the caller
+// took covers the texels and all levels, used or not: at worst a texture is
+// uploaded twice.
 std::uint64_t texture_hash(const TextureBinding& binding) {
   const Image& image = *binding.image;
-  std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
   const bool supplied = binding.mipmaps && binding.levels != nullptr;
   const int format[3] = {binding.bits, binding.srgb ? 1 : 0, supplied ? 1 : 0};
+  if (binding.texel_hash != 0) {
+    const std::uint64_t known[2] = {binding.texel_hash, 1};
+    return content_hash(format, sizeof format, content_hash(known, sizeof known));
+  }
+  std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
   hash = content_hash(format, sizeof format, hash);
   if (supplied) {
     for (const Image& level : *binding.levels) {
