@@ -349,6 +349,21 @@ class Grader {
   };
   Result<ReferenceImage> solution_image(const TaskSpec& task, const SceneSpec& scene,
                                         const Solution& solution);
+  // Whether both of the task's shaders are in the solution's folder.
+  bool has_shaders(const TaskSpec& task, const Solution& solution) const;
+  // The render cache's file for the solution's render of the scene; nothing
+  // without a cache folder, or for a scene the sheet does not hold.
+  std::optional<std::filesystem::path> render_cache_file(const TaskSpec& task,
+                                                         const SceneSpec& scene,
+                                                         const Solution& solution);
+  // That file, where solution_image would look there before anywhere else
+  // (nothing remembered, no baked image preferred or needed); nothing
+  // otherwise. Whatever the file holds is then what solution_image returns.
+  std::optional<std::filesystem::path> cache_file_read_first(const TaskSpec& task,
+                                                             const SceneSpec& scene,
+                                                             const Solution& solution);
+  Solution mistake_solution(const TaskSpec& task, const MistakeSpec& mistake,
+                            const SceneSpec& scene) const;
   Result<ReferenceImage> baked_image(const TaskSpec& task, const SceneSpec& scene,
                                      const Solution& solution);
   void set_activity(std::string what, bool student_render = false);

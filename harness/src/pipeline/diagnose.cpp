@@ -2,11 +2,13 @@
 // render resembles. The mistakes' images are drawn (or baked) like the
 // reference; a cheap distance ranks them and FLIP confirms the nearest.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include "edit_merge.hpp"
+#include "image_cache.hpp"
 #include "shadergrade/contract.hpp"
 #include "shadergrade/files.hpp"
 #include "shadergrade/glsl.hpp"
@@ -26,20 +28,35 @@ namespace {
 // It runs for every known mistake of every failing scene: eight partial sums
 // let the compiler use vector lanes, which one running sum forbids (float
 // addition is not associative); the ranking cannot tell the difference.
-double mean_absolute_difference(const Image& a, const Image& b) {
-  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1e30;
+// Over n values of a and b(i), summed in the same order whatever b is, so
+// that an image and its cached levels are the same distance away.
+template <class ValueOf>
+double mean_absolute_difference_of(const float* pa, std::size_t n, const ValueOf& b) {
   constexpr std::size_t kLanes = 8;
-  const std::size_t n = a.pixels.size(), whole = n - n % kLanes;
-  const float* pa = a.pixels.data();
-  const float* pb = b.pixels.data();
+  const std::size_t whole = n - n % kLanes;
   double lanes[kLanes] = {};
   for (std::size_t i = 0; i < whole; i += kLanes) {
-    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] += std::fabs(pa[i + k] - pb[i + k]);
+    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] += std::fabs(pa[i + k] - b(i + k));
   }
   double sum = 0;
   for (double lane : lanes) sum += lane;
-  for (std::size_t i = whole; i < n; ++i) sum += std::fabs(pa[i] - pb[i]);
+  for (std::size_t i = whole; i < n; ++i) sum += std::fabs(pa[i] - b(i));
   return sum / static_cast<double>(n);
+}
+
+double mean_absolute_difference(const Image& a, const Image& b) {
+  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1e30;
+  const float* pb = b.pixels.data();
+  return mean_absolute_difference_of(a.pixels.data(), a.pixels.size(),
+                                     [pb](std::size_t i) { return pb[i]; });
+}
+
+double mean_absolute_difference(const Image& a, const cache::CachedLevels& b) {
+  if (a.pixels.size() != b.bytes.size() || a.pixels.empty()) return 1e30;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(b.bytes.data());
+  const std::array<float, 256>& value = cache::level_values();
+  return mean_absolute_difference_of(a.pixels.data(), a.pixels.size(),
+                                     [bytes, &value](std::size_t i) { return value[bytes[i]]; });
 }
 
 }  // namespace
@@ -61,13 +78,21 @@ const Diagnostics& Grader::mistakes_diagnostics() {
   return mistakes_diagnostics_;
 }
 
+Grader::Solution Grader::mistake_solution(const TaskSpec& task, const MistakeSpec& mistake,
+                                          const SceneSpec& scene) const {
+  const std::string entry = "mistakes/" + task.id + "/" + mistake.id + "/" + scene.id;
+  return {entry,
+          "known mistake '" + mistake.id + "'",
+          mistake.dir,
+          baked_mistake_path(sheet_, task.id, mistake.id, scene.id),
+          entry,
+          /*memoize=*/false,
+          mistake.textures.value_or(sheet_.textures)};
+}
+
 Result<ReferenceImage> Grader::mistake_image(const TaskSpec& task, const MistakeSpec& mistake,
                                              const SceneSpec& scene) {
-  const std::string entry = "mistakes/" + task.id + "/" + mistake.id + "/" + scene.id;
-  return solution_image(task, scene,
-                        {entry, "known mistake '" + mistake.id + "'", mistake.dir,
-                         baked_mistake_path(sheet_, task.id, mistake.id, scene.id), entry,
-                         /*memoize=*/false, mistake.textures.value_or(sheet_.textures)});
+  return solution_image(task, scene, mistake_solution(task, mistake, scene));
 }
 
 fs::path pair_shader_dir(const fs::path& cache_dir, const std::string& task_id,
@@ -312,8 +337,18 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
   // Rank by the cheap distance; only the nearest few are worth a FLIP.
   struct Candidate {
     std::vector<const MistakeSpec*> parts;
+    // Null for a single mistake ranked from its cached levels: read when
+    // it is looked at (image_of).
     std::shared_ptr<const Image> image;
     double distance;
+  };
+  auto image_of = [&](Candidate& c) -> const Image* {
+    if (!c.image) {
+      auto read = mistake_image(task, *c.parts.front(), scene);
+      if (!read) return nullptr;
+      c.image = read->image;
+    }
+    return c.image.get();
   };
   auto nearest_first = [](std::vector<Candidate>& candidates) {
     std::sort(candidates.begin(), candidates.end(),
@@ -329,9 +364,11 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
     constexpr std::size_t kConfirmed = 2, kMostConfirmed = 6;
     std::vector<MistakeMatch> matches;
     for (std::size_t i = 0; i < candidates.size() && i < kMostConfirmed; ++i) {
-      const Candidate& c = candidates[i];
+      Candidate& c = candidates[i];
       if (i >= kConfirmed && c.distance > 1.02 * candidates[0].distance + 1e-6) break;
-      const Comparison to_mistake = compare_images(*c.image, student, task.tolerance, flip);
+      const Image* image = image_of(c);
+      if (image == nullptr) continue;
+      const Comparison to_mistake = compare_images(*image, student, task.tolerance, flip);
       if (!to_mistake.passed() || to_mistake.stats.mean >= against_reference.stats.mean) continue;
       matches.push_back(combined_match(c.parts, to_mistake));
     }
@@ -357,10 +394,19 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
 
   std::vector<const MistakeSpec*> of_task, signed_mistakes;
   std::vector<Candidate> singles;
+  // Ranked from the cached 8-bit levels where the cache holds a mistake's
+  // render: a task's catalogue is some twenty renders of a failing scene,
+  // and only the nearest few are looked at as images.
+  cache::CachedLevels levels;
   for (const MistakeSpec& mistake : mistakes()) {
     if (mistake.task != task.id) continue;
     of_task.push_back(&mistake);
     if (!mistake.signature.empty()) signed_mistakes.push_back(&mistake);
+    if (auto file = cache_file_read_first(task, scene, mistake_solution(task, mistake, scene));
+        file && cache::read_cached_levels(*file, levels)) {
+      singles.push_back({{&mistake}, nullptr, mean_absolute_difference(student, levels)});
+      continue;
+    }
     // A mistake without an image here (no shaders, not baked) cannot be
     // matched; that is the sheet's gap, not the student's problem.
     auto image = mistake_image(task, mistake, scene);
@@ -404,7 +450,7 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
     }
     return *distance_maps[per_vertex];
   };
-  auto signature_over = [&](const std::vector<Candidate>& bases,
+  auto signature_over = [&](std::vector<Candidate>& bases,
                             const char* signature) -> std::optional<MistakeMatch> {
     for (const MistakeSpec* signed_mistake : signed_mistakes) {
       if (signature != nullptr && signed_mistake->signature != signature) continue;
@@ -412,22 +458,24 @@ std::optional<MistakeMatch> Grader::diagnose(const TaskSpec& task, const SceneSp
       if (falloff && distance_map(0).empty()) continue;
       const Candidate* best = nullptr;
       double best_rms = 0, gain = 1;
-      for (const Candidate& base : bases) {
+      for (Candidate& base : bases) {
         // Not on top of a render of a mistake known by a signature (its own
         // included): a gain on a falloff is just another falloff.
         if (std::any_of(base.parts.begin(), base.parts.end(),
                         [](const MistakeSpec* part) { return !part->signature.empty(); }))
           continue;
+        const Image* image = image_of(base);
+        if (image == nullptr) continue;
         double rms = 0, fitted_gain = 1;
         bool explains = false;
         if (falloff) {
           for (int per_vertex = 0; per_vertex < 2 && !explains; ++per_vertex) {
             if (distance_map(per_vertex).empty()) continue;
-            const FalloffFit fit = fit_falloff(*base.image, student, distance_map(per_vertex));
+            const FalloffFit fit = fit_falloff(*image, student, distance_map(per_vertex));
             explains = fit.explains, rms = fit.relative_rms;
           }
         } else {
-          const GainFit fit = fit_light_gain(*base.image, student);
+          const GainFit fit = fit_light_gain(*image, student);
           explains = fit.explains, rms = fit.rms, fitted_gain = fit.gain;
         }
         // The fewest other mistakes that let it explain the render, then the

@@ -406,6 +406,31 @@ TEST_F(FakeGraderWithMistakes, TwoMistakesThatDrawTheSameAreBothNamedAndTheHintS
   }
 }
 
+// The second time, the mistakes are ranked from their cached 8-bit levels,
+// the nearest read as images only then: the same matches, ties and errors.
+TEST_F(FakeGraderWithMistakes, ADiagnosisFromTheCachedLevelsIsTheOneFromTheImages) {
+  auto g = grader(std::make_shared<FakeBackendCounts>(), /*cache=*/true);
+  auto matches = [&](const std::string& student) {
+    std::vector<std::string> out;
+    for (const SceneResult& scene : g->run_task(g->sheet().tasks[0], dir_ / student).scenes) {
+      if (!scene.mistake) {
+        out.push_back(scene.scene_id + ": none");
+        continue;
+      }
+      std::string line = scene.scene_id + ": " + scene.mistake->id + " " +
+                         std::to_string(scene.mistake->mean_error);
+      for (const auto& same : scene.mistake->drawn_the_same) line += " = " + same.id;
+      out.push_back(line);
+    }
+    return out;
+  };
+  for (const char* student : {"grey", "student", "unlike"}) {
+    const std::vector<std::string> from_images = matches(student);
+    ASSERT_FALSE(from_images.empty());
+    EXPECT_EQ(matches(student), from_images) << student;
+  }
+}
+
 TEST_F(FakeGraderWithMistakes, ARenderLikeNoMistakeIsToldNone) {
   auto g = grader(std::make_shared<FakeBackendCounts>());
   TaskResult result = g->run_task(g->sheet().tasks[0], dir_ / "unlike");

@@ -75,16 +75,37 @@ std::optional<Image> read_cached_image(const fs::path& path) {
   if (!in.read(reinterpret_cast<char*>(base + 3 * n), static_cast<std::streamsize>(n))) {
     return std::nullopt;
   }
-  static const auto levels = [] {
-    std::array<float, 256> out{};
-    for (int v = 0; v < 256; ++v) out[v] = static_cast<float>(v) / 255.0f;
-    return out;
-  }();
+  const std::array<float, 256>& levels = level_values();
   for (std::size_t i = 0; i < n; ++i) {
     const float value = levels[bytes[i]];
     std::memcpy(base + 4 * i, &value, sizeof value);
   }
   return image;
+}
+
+bool read_cached_levels(const fs::path& path, CachedLevels& into) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[sizeof kByteMagic];
+  std::int32_t size[2];
+  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
+      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384 ||
+      std::memcmp(magic, kByteMagic, sizeof magic) != 0) {
+    return false;
+  }
+  into.width = size[0];
+  into.height = size[1];
+  into.bytes.resize(static_cast<std::size_t>(size[0]) * size[1] * 3);
+  return static_cast<bool>(
+      in.read(into.bytes.data(), static_cast<std::streamsize>(into.bytes.size())));
+}
+
+const std::array<float, 256>& level_values() {
+  static const auto levels = [] {
+    std::array<float, 256> out{};
+    for (int v = 0; v < 256; ++v) out[v] = static_cast<float>(v) / 255.0f;
+    return out;
+  }();
+  return levels;
 }
 
 }  // namespace sg::cache

@@ -2,6 +2,7 @@
 // derived textures) and the reference store (references.cpp).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,5 +28,22 @@ enum class CacheFormat { floats, bytes };
 bool write_cached_image(const Image& image, const std::filesystem::path& path, CacheFormat format);
 // The image, or nothing when the file is absent, short or not a cache file.
 std::optional<Image> read_cached_image(const std::filesystem::path& path);
+
+// A cached render's 8-bit levels as stored, for a reader that only
+// measures it against another image: width * height * 3 bytes, each the
+// level whose value is level_values()[byte], as read_cached_image makes it.
+struct CachedLevels {
+  int width = 0;
+  int height = 0;
+  std::string bytes;
+};
+
+// False, leaving `into` unspecified, when the file is absent, short, holds
+// floats or is not a cache file. `into`'s buffer is reused from one read to
+// the next.
+bool read_cached_levels(const std::filesystem::path& path, CachedLevels& into);
+
+// The value of each 8-bit level: level / 255 as a float.
+const std::array<float, 256>& level_values();
 
 }  // namespace sg::cache

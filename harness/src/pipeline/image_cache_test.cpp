@@ -51,5 +51,32 @@ TEST(ImageCache, FloatsComeBackExactlyAndATruncatedFileIsAMiss) {
   fs::remove(file);
 }
 
+// The levels of a bytes file are the image read_cached_image makes of it,
+// level by level; a file of floats, a short one or none has no levels.
+TEST(ImageCache, CachedLevelsAreTheImagesValuesAndOnlyBytesFilesHaveThem) {
+  Image image(9, 5);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = static_cast<float>((i * 53) % 256) / 255.0f;
+  const fs::path file = scratch("levels.img");
+  ASSERT_TRUE(write_cached_image(image, file, CacheFormat::bytes));
+  CachedLevels levels;
+  levels.bytes = "left over from the last read";
+  ASSERT_TRUE(read_cached_levels(file, levels));
+  EXPECT_EQ(levels.width, 9);
+  EXPECT_EQ(levels.height, 5);
+  auto read = read_cached_image(file);
+  ASSERT_TRUE(read.has_value());
+  ASSERT_EQ(levels.bytes.size(), read->pixels.size());
+  for (std::size_t i = 0; i < levels.bytes.size(); ++i)
+    ASSERT_EQ(level_values()[static_cast<unsigned char>(levels.bytes[i])], read->pixels[i]) << i;
+
+  fs::resize_file(file, fs::file_size(file) - 1);
+  EXPECT_FALSE(read_cached_levels(file, levels));
+  ASSERT_TRUE(write_cached_image(image, file, CacheFormat::floats));
+  EXPECT_FALSE(read_cached_levels(file, levels));
+  fs::remove(file);
+  EXPECT_FALSE(read_cached_levels(file, levels));
+}
+
 }  // namespace
 }  // namespace sg::cache

@@ -120,9 +120,7 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
   };
 
   std::error_code ec;
-  const bool have_shaders = !solution.shader_dir.empty() &&
-                            fs::is_regular_file(solution.shader_dir / task.vertex_file, ec) &&
-                            fs::is_regular_file(solution.shader_dir / task.fragment_file, ec);
+  const bool have_shaders = has_shaders(task, solution);
   if (!have_shaders && !sheet_scene) {
     return single_error(display_path(solution.shader_dir), 0,
                         "no image of " + solution.name + " for this view of scene '" + scene.id +
@@ -135,10 +133,9 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
     if (!have_shaders) return baked;
   }
 
-  fs::path cached;
-  if (!options_.cache_dir.empty() && sheet_scene) {
-    cached = options_.cache_dir /
-             (render_key(task, scene, solution.shader_dir, solution.textures) + ".img");
+  // (cache_file_read_first below follows the order of the steps above.)
+  fs::path cached = render_cache_file(task, scene, solution).value_or(fs::path());
+  if (!cached.empty()) {
     if (auto image = read_cached_image(cached)) {
       return remember({std::make_shared<const Image>(std::move(*image)), "cached", {}});
     }
@@ -174,6 +171,28 @@ Result<ReferenceImage> Grader::solution_image(const TaskSpec& task, const SceneS
     (void)write_cached_image(*image, cached, CacheFormat::bytes);
   }
   return remember({std::make_shared<const Image>(std::move(image.value())), "rendered", {}});
+}
+
+bool Grader::has_shaders(const TaskSpec& task, const Solution& solution) const {
+  std::error_code ec;
+  return !solution.shader_dir.empty() &&
+         fs::is_regular_file(solution.shader_dir / task.vertex_file, ec) &&
+         fs::is_regular_file(solution.shader_dir / task.fragment_file, ec);
+}
+
+std::optional<fs::path> Grader::render_cache_file(const TaskSpec& task, const SceneSpec& scene,
+                                                  const Solution& solution) {
+  if (options_.cache_dir.empty() || !of_the_sheet(scene)) return std::nullopt;
+  return options_.cache_dir /
+         (render_key(task, scene, solution.shader_dir, solution.textures) + ".img");
+}
+
+std::optional<fs::path> Grader::cache_file_read_first(const TaskSpec& task, const SceneSpec& scene,
+                                                      const Solution& solution) {
+  const bool sheet_scene = of_the_sheet(scene);
+  if (solution.memoize && sheet_scene && images_.count(solution.memo) > 0) return std::nullopt;
+  if (!has_shaders(task, solution) || (options_.prefer_baked && sheet_scene)) return std::nullopt;
+  return render_cache_file(task, scene, solution);
 }
 
 Result<ReferenceImage> Grader::reference(const TaskSpec& task, const SceneSpec& scene) {
