@@ -50,11 +50,17 @@ struct Comparison {
   bool passed() const { return share_ok && mean_ok; }
 };
 
+// Whether a comparison that passes keeps its maps (flip, excused): a grader
+// that keeps nothing of a passing scene asks for them only when it fails,
+// and identical images (most scenes of a correct submission) then cost no
+// map at all.
+enum class MapsKept { always, when_failing };
+
 // Compares a test render with a reference under a tolerance. Images of
 // different sizes are not compared: the result has size_mismatch set and fails.
 // The deltas use display values, i.e. both images clamped to [0, 1].
 Comparison compare_images(const Image& reference, const Image& test, const Tolerance& tolerance,
-                          const FlipOptions& flip_options = {});
+                          const FlipOptions& flip_options = {}, MapsKept maps = MapsKept::always);
 
 // The pixels of an image whose display luminance reaches a threshold: their
 // number and centroid. Describes a specular highlight.

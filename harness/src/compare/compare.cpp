@@ -51,7 +51,7 @@ std::vector<std::uint8_t> position_tolerant_mask(const Image& reference, const I
 }
 
 Comparison compare_images(const Image& reference, const Image& test, const Tolerance& tolerance,
-                          const FlipOptions& flip_options) {
+                          const FlipOptions& flip_options, MapsKept maps) {
   Comparison c;
   if (reference.empty() || test.empty() || reference.width != test.width ||
       reference.height != test.height) {
@@ -65,9 +65,11 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
   // the result is known without filtering. Most correct submissions render
   // exactly the reference, so a batch skips most of its FLIP work here.
   if (std::equal(reference.pixels.begin(), reference.pixels.end(), test.pixels.begin())) {
-    c.flip = FloatMap(reference.width, reference.height);
-    c.excused.assign(static_cast<std::size_t>(reference.width) * reference.height, 1);
     c.stats = ErrorStatistics{};
+    if (maps == MapsKept::always) {
+      c.flip = FloatMap(reference.width, reference.height);
+      c.excused.assign(static_cast<std::size_t>(reference.width) * reference.height, 1);
+    }
     return c;
   }
   c.flip = flip_error_map(reference, test, flip_options);
@@ -120,6 +122,10 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
   }
   c.share_ok = c.differing_share <= tolerance.max_error_share;
   c.mean_ok = c.stats.mean <= tolerance.max_mean_error;
+  if (maps == MapsKept::when_failing && c.passed()) {
+    c.flip = FloatMap();
+    c.excused = {};
+  }
   return c;
 }
 

@@ -146,6 +146,28 @@ TEST(CompareImages, IdenticalImagesPass) {
   EXPECT_EQ(c.excused.size(), 64u * 64u);
 }
 
+// Asked for maps only when failing, a passing comparison has none, and
+// one that fails keeps both.
+TEST(CompareImages, MapsAreKeptOnlyForAFailureWhenAskedSo) {
+  const Image ref = shaded_disc(64, 64, 0);
+  const Comparison same = compare_images(ref, ref, Tolerance{}, {}, MapsKept::when_failing);
+  EXPECT_TRUE(same.passed());
+  EXPECT_TRUE(same.flip.values.empty());
+  EXPECT_TRUE(same.excused.empty());
+  Image near = ref;
+  near.pixels[3 * (32 * 64 + 32)] += 1.0f / 255.0f;
+  const Comparison close = compare_images(ref, near, Tolerance{}, {}, MapsKept::when_failing);
+  EXPECT_TRUE(close.passed());
+  EXPECT_GT(close.stats.max, 0.0);
+  EXPECT_TRUE(close.flip.values.empty());
+  const Image other = shaded_disc(64, 64, 20);
+  const Comparison failing = compare_images(ref, other, Tolerance{}, {}, MapsKept::when_failing);
+  ASSERT_FALSE(failing.passed());
+  EXPECT_EQ(failing.flip.values.size(), 64u * 64u);
+  EXPECT_EQ(failing.excused.size(), 64u * 64u);
+  EXPECT_EQ(failing.stats.mean, compare_images(ref, other, Tolerance{}).stats.mean);
+}
+
 // compare_images skips the filters for identical images; what it returns
 // must be what the full computation gives.
 TEST(CompareImages, TheShortcutForIdenticalImagesIsExact) {

@@ -594,14 +594,14 @@ TaskResult Grader::run_task(const TaskSpec& task, const fs::path& student_dir) {
       s.reference_origin = reference_image->origin;
       {
         Stopwatch watch(times_.compare);
-        s.comparison = compare_images(*s.reference, s.student, task.tolerance, flip);
+        s.comparison = compare_images(
+            *s.reference, s.student, task.tolerance, flip,
+            options_.keep_passing_images ? MapsKept::always : MapsKept::when_failing);
       }
       s.passed = s.comparison.passed();
       if (s.passed && !options_.keep_passing_images) {
         s.student = Image();
         s.reference.reset();
-        s.comparison.flip = FloatMap();
-        s.comparison.excused = {};
       }
     }
     result.scenes.push_back(std::move(s));
