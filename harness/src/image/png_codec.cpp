@@ -94,6 +94,12 @@ Result<Image> read(const fs::path& path) {
   png_init_io(png, file.get());
   png_set_sig_bytes(png, sizeof signature);
   png_set_user_limits(png, kMaxSide, kMaxSide);
+#if defined(PNG_IGNORE_ADLER32)
+  // zlib's Adler-32 of the image data is not computed: every chunk's CRC,
+  // which libpng still checks, covers the same bytes, and the sum took a
+  // tenth of a 16-bit reference's decoding.
+  png_set_option(png, PNG_IGNORE_ADLER32, PNG_OPTION_ON);
+#endif
   png_read_info(png, info);
 
   const int depth = png_get_bit_depth(png, info);
