@@ -24,6 +24,26 @@ namespace {
 constexpr char kFloatMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '1', '\n'};
 constexpr char kByteMagic[8] = {'S', 'G', 'I', 'M', 'G', '0', '8', '\n'};
 
+// A cache file's header: which samples follow and the image's size; nothing
+// when the file is short, has no magic of ours or a size out of bounds.
+struct Header {
+  CacheFormat format;
+  int width, height;
+};
+std::optional<Header> read_header(std::ifstream& in) {
+  char magic[sizeof kFloatMagic];
+  std::int32_t size[2];
+  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
+      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384) {
+    return std::nullopt;
+  }
+  if (std::memcmp(magic, kFloatMagic, sizeof magic) == 0)
+    return Header{CacheFormat::floats, size[0], size[1]};
+  if (std::memcmp(magic, kByteMagic, sizeof magic) == 0)
+    return Header{CacheFormat::bytes, size[0], size[1]};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string file_bytes(const fs::path& path) { return read_file(path).value_or(std::string()); }
@@ -48,22 +68,17 @@ bool write_cached_image(const Image& image, const fs::path& path, CacheFormat fo
 
 std::optional<Image> read_cached_image(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  char magic[sizeof kFloatMagic];
-  std::int32_t size[2];
-  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
-      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384) {
-    return std::nullopt;
-  }
+  const std::optional<Header> header = read_header(in);
+  if (!header) return std::nullopt;
   // Unfilled, as png::read's: both formats below write every value.
-  Image image(size[0], size[1], Image::Unfilled{});
-  if (std::memcmp(magic, kFloatMagic, sizeof magic) == 0) {
+  Image image(header->width, header->height, Image::Unfilled{});
+  if (header->format == CacheFormat::floats) {
     if (!in.read(reinterpret_cast<char*>(image.pixels.data()),
                  static_cast<std::streamsize>(image.pixels.size() * sizeof(float)))) {
       return std::nullopt;
     }
     return image;
   }
-  if (std::memcmp(magic, kByteMagic, sizeof magic) != 0) return std::nullopt;
   // The bytes are read into the last quarter of the image's own buffer and
   // widened in place, front to back: float i is written over bytes that are
   // read already (byte j lies at 3n + j, float i ends at 4i + 4 <= 3n + i + 1
@@ -85,16 +100,11 @@ std::optional<Image> read_cached_image(const fs::path& path) {
 
 bool read_cached_levels(const fs::path& path, CachedLevels& into) {
   std::ifstream in(path, std::ios::binary);
-  char magic[sizeof kByteMagic];
-  std::int32_t size[2];
-  if (!in.read(magic, sizeof magic) || !in.read(reinterpret_cast<char*>(size), sizeof size) ||
-      size[0] <= 0 || size[1] <= 0 || size[0] > 16384 || size[1] > 16384 ||
-      std::memcmp(magic, kByteMagic, sizeof magic) != 0) {
-    return false;
-  }
-  into.width = size[0];
-  into.height = size[1];
-  into.bytes.resize(static_cast<std::size_t>(size[0]) * size[1] * 3);
+  const std::optional<Header> header = read_header(in);
+  if (!header || header->format != CacheFormat::bytes) return false;
+  into.width = header->width;
+  into.height = header->height;
+  into.bytes.resize(static_cast<std::size_t>(into.width) * into.height * 3);
   return static_cast<bool>(
       in.read(into.bytes.data(), static_cast<std::streamsize>(into.bytes.size())));
 }
