@@ -96,6 +96,26 @@ Diagnostics write_one_scene(const TaskResult& task, const SceneResult& scene,
   return diagnostics;
 }
 
+// Runs work(i) for every i below count, here and, for two or more, on one
+// more thread: the items are independent scenes.
+template <class Work>
+void on_two_threads(std::size_t count, const Work& work) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) work(i);
+  };
+  std::thread helper;
+  if (count > 1) {
+    try {
+      helper = std::thread(worker);
+    } catch (const std::system_error&) {
+      // no thread to be had (a sandbox's limit): this one does them all
+    }
+  }
+  worker();
+  if (helper.joinable()) helper.join();
+}
+
 }  // namespace
 
 Diagnostics write_scene_images(const CheckResult& result, const fs::path& out_dir,
@@ -117,17 +137,11 @@ Diagnostics write_scene_images(const CheckResult& result, const fs::path& out_di
       jobs.push_back({&task, &scene, {}, {}});
     }
   }
-  // Encoding PNGs is most of this function's time; scenes are independent,
-  // so two workers take turns through the list.
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      jobs[i].diagnostics = write_one_scene(*jobs[i].task, *jobs[i].scene, out_dir, jobs[i].paths);
-    }
-  };
-  std::thread helper(worker);
-  worker();
-  helper.join();
+  // Encoding PNGs is most of this function's time: two workers take turns
+  // through the list.
+  on_two_threads(jobs.size(), [&](std::size_t i) {
+    jobs[i].diagnostics = write_one_scene(*jobs[i].task, *jobs[i].scene, out_dir, jobs[i].paths);
+  });
   for (const Job& job : jobs) {
     diagnostics.append(job.diagnostics);
     index[scene_key(*job.task, *job.scene)] = job.paths;
@@ -143,22 +157,9 @@ void measure_differences(CheckResult& result) {
         failing.push_back(&scene);
     }
   }
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < failing.size(); i = next++) {
-      failing[i]->measures = measure_difference(*failing[i]->reference, failing[i]->student);
-    }
-  };
-  std::thread helper;
-  if (failing.size() > 1) {
-    try {
-      helper = std::thread(worker);
-    } catch (const std::system_error&) {
-      // no thread to be had (a sandbox's limit): this one measures them all
-    }
-  }
-  worker();
-  if (helper.joinable()) helper.join();
+  on_two_threads(failing.size(), [&](std::size_t i) {
+    failing[i]->measures = measure_difference(*failing[i]->reference, failing[i]->student);
+  });
 }
 
 namespace {
