@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "shadergrade/flip.hpp"
@@ -136,7 +137,9 @@ GlobalChange global_change(const ImageRelation& relation);
 // so it is measured once (measure_differences in report.hpp).
 struct DifferenceMeasures {
   ImageRelation relation;
-  HighlightChange highlight;
+  // Only where no global change explains the image (global_change is
+  // none): only then is the highlight described.
+  std::optional<HighlightChange> highlight;
 };
 DifferenceMeasures measure_difference(const Image& reference, const Image& test);
 

@@ -349,7 +349,10 @@ GainFit fit_light_gain(const Image& reference, const Image& test) {
 }
 
 DifferenceMeasures measure_difference(const Image& reference, const Image& test) {
-  return {relate_images(reference, test), compare_highlights(reference, test)};
+  DifferenceMeasures m{relate_images(reference, test), std::nullopt};
+  if (global_change(m.relation) == GlobalChange::none)
+    m.highlight = compare_highlights(reference, test);
+  return m;
 }
 
 }  // namespace sg

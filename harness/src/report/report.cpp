@@ -304,7 +304,7 @@ std::string describe_difference(const SceneResult& scene, const Tolerance& toler
     const DifferenceMeasures& m = scene.measures ? *scene.measures : *measured;
     const GlobalChange change = global_change(m.relation);
     out += change != GlobalChange::none ? describe_global_change(m.relation, change, w)
-                                        : describe_highlight(m.highlight, w);
+                                        : describe_highlight(*m.highlight, w);
   }
   if (!c.mean_ok) {
     out += w("difference.mean_over", {{"mean", format("%.3f", c.stats.mean)},

@@ -158,9 +158,17 @@ TEST(DescribeDifference, FailingScenesAreMeasuredOnceAndDescribedFromTheMeasures
   EXPECT_EQ(describe_difference(scenes[0], {}), unmeasured);
   ASSERT_NE(unmeasured.find("The highlight is wider"), std::string::npos) << unmeasured;
   // What is described is what was measured, not measured again.
-  scenes[0].measures->highlight.has_highlight = false;
+  ASSERT_TRUE(scenes[0].measures->highlight.has_value());
+  scenes[0].measures->highlight->has_highlight = false;
   EXPECT_EQ(describe_difference(scenes[0], {}).find("highlight"), std::string::npos)
       << describe_difference(scenes[0], {});
+
+  // A change of the whole image explains the highlight too: none is measured.
+  Image darker = *wide.reference;
+  for (float& v : darker.pixels) v *= 0.5f;
+  const DifferenceMeasures halved = measure_difference(*wide.reference, darker);
+  EXPECT_EQ(global_change(halved.relation), GlobalChange::intensity);
+  EXPECT_FALSE(halved.highlight.has_value());
 }
 
 TEST(DescribeDifference, SaysWhatHappenedToTheHighlight) {
