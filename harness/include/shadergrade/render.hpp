@@ -54,6 +54,10 @@ struct TextureBinding {
   std::uint64_t texel_hash = 0;
 };
 
+// The content hash of a texture's texels: the image's values, then each of
+// `levels` (may be null) with its size.
+std::uint64_t texel_hash(const Image& image, const std::vector<Image>* levels);
+
 // Which of a Vertex's fields feeds an attribute location.
 enum class VertexSemantic { position, normal, uv };
 

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <iterator>
 #include <utility>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "shadergrade/lean.hpp"
-#include "shadergrade/text.hpp"
 
 namespace sg {
 
@@ -117,16 +116,8 @@ std::map<std::string, MadeTexture> make_textures(const TextureSettings& settings
       made[recipe.sampler] = std::move(texture);
     }
   }
-  for (auto& [sampler, texture] : made) {
-    std::uint64_t hash = content_hash(texture.base.pixels.data(),
-                                      texture.base.pixels.size() * sizeof(float));
-    for (const Image& level : texture.levels) {
-      const int size[2] = {level.width, level.height};
-      hash = content_hash(size, sizeof size, hash);
-      hash = content_hash(level.pixels.data(), level.pixels.size() * sizeof(float), hash);
-    }
-    texture.texel_hash = hash;
-  }
+  for (auto& [sampler, texture] : made)
+    texture.texel_hash = texel_hash(texture.base, &texture.levels);
   return made;
 }
 

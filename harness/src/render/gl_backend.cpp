@@ -54,6 +54,17 @@
 
 namespace sg {
 
+std::uint64_t texel_hash(const Image& image, const std::vector<Image>* levels) {
+  std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
+  if (levels == nullptr) return hash;
+  for (const Image& level : *levels) {
+    const int size[2] = {level.width, level.height};
+    hash = content_hash(size, sizeof size, hash);
+    hash = content_hash(level.pixels.data(), level.pixels.size() * sizeof(float), hash);
+  }
+  return hash;
+}
+
 namespace render {
 
 namespace {
@@ -196,26 +207,14 @@ unsigned short to_unorm16(float value) {
 
 // The cache key of a texture: its texels and everything else that changes
 // what the GL texture holds (format, supplied levels). A hash the caller
-// took covers the texels and all levels, used or not: at worst a texture is
-// uploaded twice.
+// took covers all levels, used or not: at worst a texture is uploaded twice.
 std::uint64_t texture_hash(const TextureBinding& binding) {
-  const Image& image = *binding.image;
   const bool supplied = binding.mipmaps && binding.levels != nullptr;
   const int format[3] = {binding.bits, binding.srgb ? 1 : 0, supplied ? 1 : 0};
-  if (binding.texel_hash != 0) {
-    const std::uint64_t known[2] = {binding.texel_hash, 1};
-    return content_hash(format, sizeof format, content_hash(known, sizeof known));
-  }
-  std::uint64_t hash = content_hash(image.pixels.data(), image.pixels.size() * sizeof(float));
-  hash = content_hash(format, sizeof format, hash);
-  if (supplied) {
-    for (const Image& level : *binding.levels) {
-      const int size[2] = {level.width, level.height};
-      hash = content_hash(size, sizeof size, hash);
-      hash = content_hash(level.pixels.data(), level.pixels.size() * sizeof(float), hash);
-    }
-  }
-  return hash;
+  const std::uint64_t texels =
+      binding.texel_hash != 0 ? binding.texel_hash
+                              : texel_hash(*binding.image, supplied ? binding.levels : nullptr);
+  return content_hash(format, sizeof format, texels);
 }
 
 // What is wrong with a binding's format or supplied levels, empty when
