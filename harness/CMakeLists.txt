@@ -24,7 +24,10 @@ function(sg_module name)
   target_compile_definitions(sg_${name} PRIVATE SHADERGRADE_VERSION="${PROJECT_VERSION}")
   if(SHADERGRADE_BUILD_TESTS AND tests)
     add_executable(sg_${name}_tests ${tests})
-    target_include_directories(sg_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    # tests/support: what the unit and end-to-end tests share (temp folders,
+    # the archive writer).
+    target_include_directories(sg_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                        ${PROJECT_SOURCE_DIR}/tests/support)
     target_link_libraries(sg_${name}_tests PRIVATE sg_${name} ${ARG_TEST_DEPS}
                           GTest::gtest GTest::gtest_main)
     target_compile_options(sg_${name}_tests PRIVATE ${SHADERGRADE_WARNINGS})
@@ -39,10 +42,6 @@ endfunction()
 sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 sg_module(protocol DEPS nlohmann_json::nlohmann_json)
 sg_module(submissions DEPS sg_core ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::ARCHIVE)
-if(TARGET sg_submissions_tests)
-  # The tests write their archives with the writer the end-to-end tests use.
-  target_include_directories(sg_submissions_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-endif()
 # Reading and writing archives lives in a plugin that sg_submissions opens on
 # first use (src/submissions/archive_plugin.hpp): linked directly, libarchive
 # and its nine libraries cost every process 2 ms at start-up. The plugin has

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
-#include <random>
 #include <sstream>
 
 namespace sg {
@@ -85,17 +84,6 @@ Grader& sheet2_grader() {
 Grader& grading2_grader() {
   static Grader* grader = make_grader(grading2_file()).release();
   return *grader;
-}
-
-TempDir::TempDir() {
-  std::random_device random;
-  path_ = fs::temp_directory_path() / ("shadergrade-test-" + std::to_string(random()));
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
 }
 
 int occurrences(const std::string& text, const std::string& what) {

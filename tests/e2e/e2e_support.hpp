@@ -11,6 +11,7 @@
 
 #include "shadergrade/pipeline.hpp"
 #include "shadergrade/spec.hpp"
+#include "temp_dir.hpp"
 
 namespace sg::e2e {
 
@@ -46,17 +47,7 @@ std::unique_ptr<Grader> make_grader(
     const std::function<void(SheetSpec&, GraderOptions&)>& adjust = {});
 
 // A fresh temporary folder, removed with the object.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::TempDir;
 
 struct CommandResult {
   int exit_code = -1;

@@ -18,16 +18,16 @@ std::string read_text(const fs::path& path) { return read_file(path).value_or(st
 
 // One autograder for the whole suite: baking every scene takes a while.
 const fs::path& autograder_source() {
-  static TempDir* out = new TempDir;  // lives until the process ends
+  static const TempDir out;  // removed when the process ends
   static const fs::path source = [] {
     CommandResult r = run_shadergrade("kit --gradescope --sheet exercises/sheet1 --out '" +
-                                      out->path().string() + "'");
+                                      out.path().string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     Submission zip;
     zip.id = "autograder";
-    zip.source = out->path() / "autograder.zip";
+    zip.source = out.path() / "autograder.zip";
     zip.kind = Submission::Kind::zip;
-    auto root = unpack_submission(zip, out->path() / "unzipped");
+    auto root = unpack_submission(zip, out.path() / "unzipped");
     EXPECT_TRUE(root) << root.diagnostics().to_string();
     return root ? *root : fs::path();
   }();

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "shadergrade/spec.hpp"
+#include "temp_dir.hpp"
 
 namespace sg {
 namespace {
@@ -180,8 +181,8 @@ TEST(Contract, StreamsAndTexturesAreCheckedWithTheirLines) {
 TEST(Contract, AMistakeChangesTheRecipesItNamesAndKeepsTheRest) {
   auto sheet = parse(kSheet);
   ASSERT_TRUE(sheet.ok()) << sheet.diagnostics().to_string();
-  const auto dir = std::filesystem::temp_directory_path() / "sg-contract-test";
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir temp("sg-contract-test");
+  const auto& dir = temp.path();
   const auto file = dir / "mistakes.toml";
   const std::string entries = R"([[mistake]]
 task = "a"
@@ -284,13 +285,12 @@ draw = "fullscreen"
 )";
 
 struct PassSheetDir {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg-pass-test";
+  test_support::TempDir temp{"sg-pass-test"};
+  std::filesystem::path dir = temp.path();
   PassSheetDir() {
-    std::filesystem::create_directories(dir);
     for (const char* name : {"depth.vert", "depth.frag", "sky.vert", "sky.frag"})
-      std::ofstream(dir / name) << "#version 330 core\nvoid main() {}\n";
+      temp.write(name, "#version 330 core\nvoid main() {}\n");
   }
-  ~PassSheetDir() { std::filesystem::remove_all(dir); }
   Result<SheetSpec> parse(const std::string& text) const {
     return parse_sheet(text, "sheet.toml", dir);
   }

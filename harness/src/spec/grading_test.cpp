@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <random>
 #include <set>
 
 #include "shadergrade/spec.hpp"
+#include "temp_dir.hpp"
 
 namespace sg {
 namespace {
@@ -83,26 +83,7 @@ std::vector<const SceneSpec*> hidden_of(const SheetSpec& sheet, const TaskSpec& 
   return out;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device random;
-    path_ = fs::temp_directory_path() / ("shadergrade-grading-test-" + std::to_string(random()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  void write(const std::string& name, const std::string& text) const {
-    fs::create_directories((path_ / name).parent_path());
-    std::ofstream(path_ / name) << text;
-  }
-
- private:
-  fs::path path_;
-};
+using test_support::TempDir;
 
 TEST(Grading, AnOverlayIsThePublicSheetWithHiddenScenesAppended) {
   auto public_sheet = load_sheet(source_dir() / "exercises/sheet1");

@@ -3,12 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
-#include <fstream>
-
 #include <filesystem>
-
+#include <fstream>
 #include <map>
+
+#include "temp_dir.hpp"
 
 namespace sg {
 namespace {
@@ -217,9 +216,8 @@ TEST(Mistakes, TheCourseCatalogueLoadsAndEveryEntryHasShaders) {
 }
 
 TEST(Mistakes, TheirTranslationsLieBesideTheCatalogue) {
-  const auto dir = std::filesystem::temp_directory_path() / "sg-translations-test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir temp("sg-translations-test");
+  const auto& dir = temp.path();
   const auto file = dir / "mistakes.toml";
   std::ofstream(file) << R"([[mistake]]
 task = "phong"
@@ -296,8 +294,8 @@ TEST(Sheets, TaskTitlesAndSceneDescriptionsHaveTranslations) {
 }
 
 TEST(Mistakes, ASignatureMustBeOneTheHarnessKnows) {
-  const auto dir = std::filesystem::temp_directory_path() / "sg-signature-test";
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir temp("sg-signature-test");
+  const auto& dir = temp.path();
   const auto file = dir / "mistakes.toml";
   std::ofstream(file) << R"([[mistake]]
 task = "phong"

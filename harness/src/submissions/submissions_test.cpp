@@ -6,32 +6,17 @@
 #include <cctype>
 #include <chrono>
 #include <fstream>
-#include <random>
 
 #include "crafted_archive.hpp"
 #include "shadergrade/files.hpp"
+#include "temp_dir.hpp"
 
 namespace sg {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device random;
-    path_ = fs::temp_directory_path() / ("shadergrade-submissions-" + std::to_string(random()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test_support::TempDir;
 
 void write(const fs::path& file, std::string_view bytes) {
   ASSERT_TRUE(write_file_atomically(file, {bytes}).empty()) << file;
