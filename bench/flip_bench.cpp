@@ -11,7 +11,8 @@
 
 namespace {
 
-sg::Image shaded(int w, int h, int shift, float gain, bool quantize) {
+// `bits`: 8 or 16 to hold only what an 8- or 16-bit PNG can, else floats.
+sg::Image shaded(int w, int h, int shift, float gain, int bits) {
   sg::Image im(w, h);
   std::uint32_t state = 12345;
   auto noise = [&state] {
@@ -31,17 +32,21 @@ sg::Image shaded(int w, int h, int shift, float gain, bool quantize) {
     }
   }
   sg::clamp_to_unit(im);
-  if (quantize) sg::quantize_to_8bit(im);
+  if (bits == 8) sg::quantize_to_8bit(im);
+  if (bits == 16) {
+    for (float& v : im.pixels) v = std::round(v * 65535.0f) / 65535.0f;  // as a 16-bit PNG reads
+  }
   return im;
 }
 
-// Arguments: width, height, threads, quantised to 8 bits (as renders are).
+// Arguments: width, height, threads, and the bits a channel holds: 8 (as
+// renders are), 16 (as baked references are) or 0 (floats).
 void BM_FlipErrorMap(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0));
   const int h = static_cast<int>(state.range(1));
-  const bool quantize = state.range(3) != 0;
-  const sg::Image reference = shaded(w, h, 0, 1.0f, quantize);
-  const sg::Image test = shaded(w, h, 1, 0.97f, quantize);
+  const int bits = static_cast<int>(state.range(3));
+  const sg::Image reference = shaded(w, h, 0, 1.0f, bits);
+  const sg::Image test = shaded(w, h, 1, 0.97f, bits);
   sg::FlipOptions options;
   options.threads = static_cast<int>(state.range(2));
   for (auto _ : state) {
@@ -53,11 +58,12 @@ void BM_FlipErrorMap(benchmark::State& state) {
 }
 
 BENCHMARK(BM_FlipErrorMap)
-    ->ArgNames({"w", "h", "threads", "8bit"})
-    ->Args({512, 512, 1, 1})
-    ->Args({512, 512, 2, 1})
-    ->Args({1920, 1080, 1, 1})
-    ->Args({1920, 1080, 2, 1})
+    ->ArgNames({"w", "h", "threads", "bits"})
+    ->Args({512, 512, 1, 8})
+    ->Args({512, 512, 2, 8})
+    ->Args({1920, 1080, 1, 8})
+    ->Args({1920, 1080, 2, 8})
+    ->Args({512, 512, 1, 16})
     ->Args({512, 512, 1, 0})  // float input: no decoding table
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

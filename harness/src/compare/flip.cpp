@@ -313,6 +313,33 @@ F hyab(F l0, F a0, F b0, F l1, F a1, F b1) {
   return abs_v(l0 - l1) + sqrt_v(da * da + db * db);
 }
 
+// A 16-bit PNG (the baked references) holds multiples of 1/65535, which the
+// 8-bit table misses; decoding them through the polynomials per pixel made a
+// compare against a 16-bit reference a third slower. This table holds the
+// polynomials' result for each of them, so the values are the same ones, and
+// is made (in a fraction of a millisecond) the first time such a value is met.
+struct Srgb16Table {
+  std::vector<float> input;   // k / 65535.0f, as read_image produces it
+  std::vector<float> linear;  // srgb_to_linear_v(input[k])
+};
+
+const Srgb16Table& srgb16_table() {
+  static const Srgb16Table table = [] {
+    constexpr std::size_t kLevels = 65536;
+    Srgb16Table t{std::vector<float>(kLevels), std::vector<float>(kLevels)};
+    for (std::size_t k = 0; k < kLevels; ++k) t.input[k] = static_cast<float>(k) / 65535.0f;
+#if defined(__SSE2__)
+    static_assert(kLevels % 16 == 0);
+    for (std::size_t k = 0; k < kLevels; k += 16)
+      store(t.linear.data() + k, srgb_to_linear_v(load_lanes<Vec16>(t.input.data() + k)));
+#else
+    for (std::size_t k = 0; k < kLevels; ++k) t.linear[k] = srgb_to_linear_v(t.input[k]);
+#endif
+    return t;
+  }();
+  return table;
+}
+
 // Column-filtered rows of one image, for one output row.
 struct FilteredRow {
   const float* y;
@@ -568,6 +595,23 @@ class TileWorker {
         } else {
           linear[c][i] = -1.0f;  // decoded below
           off_table = true;
+        }
+      }
+    }
+    if (off_table) {
+      // Multiples of 1/65535 from the 16-bit table; what is left (a float
+      // image's values) through the polynomials.
+      const Srgb16Table& table16 = srgb16_table();
+      off_table = false;
+      for (int c = 0; c < 3; ++c) {
+        for (int i = 0; i < n; ++i) {
+          if (linear[c][i] >= 0.0f) continue;
+          const auto k = static_cast<std::size_t>(clamped[c][i] * 65535.0f + 0.5f);
+          if (table16.input[k] == clamped[c][i]) {
+            linear[c][i] = table16.linear[k];
+          } else {
+            off_table = true;
+          }
         }
       }
     }
