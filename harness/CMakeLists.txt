@@ -39,7 +39,7 @@ function(sg_module name)
   endif()
 endfunction()
 
-sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS})
+sg_module(core DEPS PkgConfig::XXHASH ${CMAKE_DL_LIBS} Threads::Threads)
 sg_module(protocol DEPS nlohmann_json::nlohmann_json)
 sg_module(submissions DEPS sg_core ${CMAKE_DL_LIBS} TEST_DEPS PkgConfig::ARCHIVE)
 # Reading and writing archives lives in a plugin that sg_submissions opens on

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
-#include <system_error>
+#include <cstring>
+
+#include "shadergrade/parallel.hpp"
 
 namespace sg {
 namespace {
@@ -64,7 +65,11 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
   // Identical images have FLIP 0 everywhere and every pixel matches itself:
   // the result is known without filtering. Most correct submissions render
   // exactly the reference, so a batch skips most of its FLIP work here.
-  if (std::equal(reference.pixels.begin(), reference.pixels.end(), test.pixels.begin())) {
+  // Compared as bytes, which is several times faster than as floats: images
+  // equal as floats but not as bytes (+0 and -0) get FLIP's zeros below.
+  if (reference.pixels.size() == test.pixels.size() &&
+      std::memcmp(reference.pixels.data(), test.pixels.data(),
+                  reference.pixels.size() * sizeof(float)) == 0) {
     c.stats = ErrorStatistics{};
     if (maps == MapsKept::always) {
       c.flip = FloatMap(reference.width, reference.height);
@@ -75,21 +80,12 @@ Comparison compare_images(const Image& reference, const Image& test, const Toler
   c.flip = flip_error_map(reference, test, flip_options);
   // The mask and the statistics are independent and each takes about a
   // millisecond: with a second thread to spare they are made at once.
-  auto mask = [&] {
-    return position_tolerant_mask(reference, test, tolerance.mask_color_threshold,
-                                  tolerance.mask_radius);
-  };
-  std::future<std::vector<std::uint8_t>> masking;
-  if (flip_options.threads > 1) {
-    try {
-      masking = std::async(std::launch::async, mask);
-    } catch (const std::system_error&) {
-      // no thread to be had (a sandbox's limit): the mask is made here below
-    }
-  }
-  if (!masking.valid()) masking = std::async(std::launch::deferred, mask);
-  c.stats = error_statistics(c.flip);
-  c.excused = masking.get();
+  run_in_parallel({[&] { c.stats = error_statistics(c.flip); },
+                   [&] {
+                     c.excused = position_tolerant_mask(
+                         reference, test, tolerance.mask_color_threshold, tolerance.mask_radius);
+                   }},
+                  flip_options.threads);
 
   const int w = reference.width, h = reference.height;
   double sum[3] = {0, 0, 0};

@@ -5,14 +5,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <exception>
-#include <system_error>
-#include <thread>
+#include <functional>
 #include <vector>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+
+#include "shadergrade/parallel.hpp"
 
 namespace sg {
 namespace {
@@ -824,31 +824,15 @@ FloatMap flip_error_map(const Image& reference, const Image& test, const FlipOpt
   const int h = reference.height;
   const int threads = std::clamp(options.threads, 1, h);
   const int band = (h + threads - 1) / threads;
-  // A failure in a worker (running out of memory) is passed on to the caller
-  // as it would be with one thread, not left to end the program.
-  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-  auto work = [&](int y0) {
-    try {
+  std::vector<std::function<void()>> bands;
+  for (int y0 = 0; y0 < h; y0 += band) {
+    bands.emplace_back([&, y0] {
       TileWorker(reference, test, kernels, out.values.data()).run(y0, std::min(h, y0 + band));
-    } catch (...) {
-      failures[static_cast<std::size_t>(y0 / band)] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  int y0 = band;
-  for (; y0 < h; y0 += band) {
-    try {
-      pool.emplace_back(work, y0);
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had: the rest runs here
-    }
+    });
   }
-  work(0);
-  for (; y0 < h; y0 += band) work(y0);
-  for (auto& t : pool) t.join();
-  for (const auto& failure : failures) {
-    if (failure) std::rethrow_exception(failure);
-  }
+  // A failure in a band (running out of memory) reaches the caller as it
+  // would with one thread, not the end of the program.
+  run_in_parallel(bands, threads);
   return out;
 }
 

@@ -1,14 +1,15 @@
 // `shadergrade compare`: FLIP and the position-tolerant mask on two image files.
 #include <cstdio>
-#include <future>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "shadergrade/compare.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
+#include "shadergrade/parallel.hpp"
 
 namespace sg::cli {
 
@@ -27,12 +28,14 @@ struct CompareOptions {
 };
 
 int run_compare(const CompareOptions& opt) {
-  // The two files are decoded at once, the second on a thread of its own:
-  // decoding a pair takes about as long as comparing it.
-  auto decoding = std::async(opt.threads > 1 ? std::launch::async : std::launch::deferred,
-                             [&] { return read_image(opt.test); });
-  auto reference = read_image(opt.reference);
-  auto test = decoding.get();
+  // The two files are decoded at once: decoding a pair takes about half as
+  // long as comparing it.
+  std::optional<Result<Image>> decoded_reference, decoded_test;
+  run_in_parallel({[&] { decoded_reference.emplace(read_image(opt.reference)); },
+                   [&] { decoded_test.emplace(read_image(opt.test)); }},
+                  opt.threads);
+  const Result<Image>& reference = *decoded_reference;
+  const Result<Image>& test = *decoded_test;
   if (!reference || !test) {
     print_diagnostics(reference.diagnostics());
     print_diagnostics(test.diagnostics());
