@@ -48,6 +48,22 @@ TEST(Parallel, TwoThreadsRunTwoTasksAtOnce) {
   EXPECT_TRUE(ran_side_by_side(2));  // and again, on the helper made the first time
 }
 
+TEST(Parallel, NoMoreThreadsWorkAtOnceThanAskedFor) {
+  std::vector<std::function<void()>> wide(8, [] { std::this_thread::sleep_for(1ms); });
+  run_in_parallel(wide, 4);  // three helpers now exist
+  std::atomic<int> now{0}, most{0};
+  std::vector<std::function<void()>> tasks(20, [&] {
+    const int n = ++now;
+    for (int m = most.load(); n > m && !most.compare_exchange_weak(m, n);) {
+    }
+    std::this_thread::sleep_for(2ms);
+    --now;
+  });
+  run_in_parallel(tasks, 2);
+  EXPECT_LE(most.load(), 2);
+  EXPECT_GE(most.load(), 1);
+}
+
 TEST(Parallel, OneThreadRunsEverythingOnTheCaller) {
   const auto caller = std::this_thread::get_id();
   std::set<std::thread::id> where;
