@@ -1,18 +1,17 @@
 #include "shadergrade/report.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <sstream>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "report_text.hpp"
 #include "shadergrade/flip.hpp"
 #include "shadergrade/image.hpp"
+#include "shadergrade/parallel.hpp"
 
 namespace sg {
 
@@ -96,24 +95,14 @@ Diagnostics write_one_scene(const TaskResult& task, const SceneResult& scene,
   return diagnostics;
 }
 
-// Runs work(i) for every i below count, here and, for two or more, on one
-// more thread: the items are independent scenes.
+// Runs work(i) for every i below count, here and on a helper: the items are
+// independent scenes.
 template <class Work>
 void on_two_threads(std::size_t count, const Work& work) {
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) work(i);
-  };
-  std::thread helper;
-  if (count > 1) {
-    try {
-      helper = std::thread(worker);
-    } catch (const std::system_error&) {
-      // no thread to be had (a sandbox's limit): this one does them all
-    }
-  }
-  worker();
-  if (helper.joinable()) helper.join();
+  std::vector<std::function<void()>> tasks;
+  tasks.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) tasks.emplace_back([&work, i] { work(i); });
+  run_in_parallel(tasks, 2);
 }
 
 }  // namespace
