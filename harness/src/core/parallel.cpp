@@ -71,6 +71,8 @@ class Helpers {
 
   std::mutex& mutex() { return mutex_; }
 
+  Helpers* parents = nullptr;  // after a fork, the parent's, left as they were
+
  private:
   [[noreturn]] void serve() {
     for (;;) {
@@ -104,7 +106,11 @@ Helpers& helpers() {
     // across the fork keeps the queue from being copied mid-change.
     pthread_atfork([] { helpers_instance->mutex().lock(); },
                    [] { helpers_instance->mutex().unlock(); },
-                   [] { helpers_instance = new Helpers; });
+                   [] {
+                     Helpers* parents = helpers_instance;
+                     helpers_instance = new Helpers;
+                     helpers_instance->parents = parents;  // reachable, for leak checkers
+                   });
   });
   return *helpers_instance;
 }
