@@ -125,10 +125,24 @@ std::string fixed(const char* fmt, double v) {
   return buf;
 }
 
-// Left-aligned in a column, with at least two spaces before the next one.
-std::string pad(std::string s, std::size_t width) {
-  s.resize(std::max(width, s.size() + 2), ' ');
-  return s;
+// Rows of cells, each column as wide as its widest cell and two spaces
+// apart, each row indented by two: a long scene name (a hidden scene's,
+// a generated one's) widens its column instead of pushing its row askew.
+// Widths count bytes: the cells are ASCII names and figures.
+void write_table(std::ostream& out, const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> widths;
+  for (const auto& row : rows) {
+    if (widths.size() < row.size()) widths.resize(row.size(), 0);
+    for (std::size_t c = 0; c + 1 < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+  }
+  for (const auto& row : rows) {
+    std::string line = "  ";
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      line += row[c];
+      if (c + 1 < row.size()) line.append(widths[c] + 2 - row[c].size(), ' ');
+    }
+    out << line << "\n";
+  }
 }
 
 // "0.12% 0.0041 eye-space" (share, mean FLIP, entry), or "-".
@@ -241,10 +255,9 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
         << fixed("%.3g%%", t.tolerance.max_error_share * 100) << " of its pixels over FLIP "
         << fixed("%.3g", t.tolerance.error_threshold) << " and a mean FLIP of at most "
         << fixed("%.3g", t.tolerance.max_mean_error) << "\n";
-    out << "  " << pad("scene", 24) << pad("worst correct: share, mean", 46)
-        << pad("closest caught mistake", 52) << "margin\n";
+    std::vector<std::vector<std::string>> scenes = {
+        {"scene", "worst correct: share, mean", "closest caught mistake", "margin"}};
     for (const SceneCalibration& s : t.scenes) {
-      std::string name = s.scene + (s.hidden ? " (hidden)" : "");
       std::string margin = "-";
       if (s.worst_alternative && s.closest_caught_mistake) {
         const double low =
@@ -255,12 +268,14 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
       if (!s.hidden && s.mistakes_passing > 0) {
         mistake += " (" + std::to_string(s.mistakes_passing) + " pass here)";
       }
-      out << "  " << pad(name, 24) << pad(describe(s.worst_alternative, true), 46)
-          << pad(s.hidden ? "(mistakes are scored on public scenes)" : mistake, 52) << margin
-          << "\n";
+      scenes.push_back({s.scene + (s.hidden ? " (hidden)" : ""),
+                        describe(s.worst_alternative, true),
+                        s.hidden ? "(mistakes are scored on public scenes)" : mistake, margin});
     }
-    out << "  " << pad("known mistake", 24) << pad("most visible on: usage, share, mean", 46)
-        << pad("least visible where caught", 38) << "named by the diagnosis on\n";
+    write_table(out, scenes);
+    std::vector<std::vector<std::string>> mistakes = {
+        {"known mistake", "most visible on: usage, share, mean", "least visible where caught",
+         "named by the diagnosis on"}};
     for (const auto& m : t.mistakes) {
       std::string strongest = "-";
       if (m.strongest) {
@@ -273,9 +288,10 @@ std::string calibration_report(const std::vector<TaskCalibration>& tasks) {
         least = m.least_caught->scene + ": " + fixed("%.2f", m.least_caught->usage) + " (" +
                 std::to_string(m.caught_on) + " of " + std::to_string(m.public_scenes) + ")";
       }
-      out << "  " << pad(m.id, 24) << pad(strongest, 46) << pad(least, 38)
-          << (m.diagnosed_on.empty() ? std::string("NEVER") : m.diagnosed_on) << "\n";
+      mistakes.push_back(
+          {m.id, strongest, least, m.diagnosed_on.empty() ? std::string("NEVER") : m.diagnosed_on});
     }
+    write_table(out, mistakes);
     const MistakeOutcome* weakest = t.weakest_mistake();
     out << "  worst correct: "
         << (t.worst_alternative

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace sg {
 namespace {
@@ -200,6 +201,33 @@ TEST(CalibrationReport, NamesTheSceneThatCatchesAMistakeMostNarrowly) {
   const std::string report = calibration_report({t});
   EXPECT_NE(report.find("least visible where caught"), std::string::npos) << report;
   EXPECT_NE(report.find("plane: 1.20 (2 of 3)"), std::string::npos) << report;
+}
+
+// A hidden scene's long generated name widens the scene column: every row's
+// second column starts where the header's does.
+TEST(CalibrationReport, ALongSceneNameWidensItsColumn) {
+  TaskCalibration t = task(0, 0);
+  t.scenes.push_back({"torus", false, std::nullopt, std::nullopt, 1});
+  t.scenes.push_back(
+      {"ball-with-a-long-generated-name-7", true, scored("alt", "x", 0, 0), std::nullopt, 0});
+  const std::string report = calibration_report({t});
+  std::istringstream lines(report);
+  std::vector<std::size_t> starts;
+  bool in_scene_table = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("  scene ")) in_scene_table = true;
+    if (line.starts_with("  known mistake")) break;
+    if (!in_scene_table) continue;
+    const std::size_t name_end = line.find_first_of(' ', 2);
+    // "(hidden)" belongs to the name; the next column starts after the gap.
+    const std::size_t hidden = line.find(" (hidden)");
+    const std::size_t from = hidden != std::string::npos ? hidden + 9 : name_end;
+    starts.push_back(line.find_first_not_of(' ', from));
+  }
+  ASSERT_EQ(starts.size(), 1 + t.scenes.size()) << report;
+  for (std::size_t start : starts) EXPECT_EQ(start, starts[0]) << report;
+  EXPECT_GE(starts[0], std::string("  ball-with-a-long-generated-name-7 (hidden)  ").size())
+      << report;
 }
 
 TEST(CalibrationComment, NamesBothEndsAndTheRule) {
