@@ -70,8 +70,36 @@ TEST(Startup, AMisspeltCommandIsAUsageErrorNamingTheNearestOne) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("new-sheet"), std::string::npos) << r.output;
-  // An option where the command should be is still CLI11's to answer.
-  EXPECT_EQ(run_shadergrade("--nonsense").exit_code, 2);
+}
+
+TEST(Startup, AnOptionWhereTheCommandShouldBeIsNamed) {
+  const CommandResult r = run_shadergrade("--nonsense");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown option '--nonsense'; a command comes first"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("The commands: check"), std::string::npos) << r.output;
+  EXPECT_EQ(run_shadergrade("--version").exit_code, 0);
+}
+
+// A mistyped option is named with its command, the option meant where one is
+// near, and where to read the options; an argument that is simply missing
+// is named with its command too.
+TEST(Startup, AMistypedOptionIsNamedWithTheOneMeant) {
+  CommandResult r = run_shadergrade("grade --jbos 2 --backnd=egl --zzzzzz");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: shadergrade grade: The following arguments were not expected"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("'--jbos': did you mean '--jobs'?"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'--backnd': did you mean '--backend'?"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("'--zzzzzz': did you mean"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Run 'shadergrade grade --help' for its options."), std::string::npos)
+      << r.output;
+
+  r = run_shadergrade("compare only-one.png");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: shadergrade compare: TEST is required"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

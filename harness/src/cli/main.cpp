@@ -4,6 +4,7 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -31,6 +32,44 @@ constexpr NamedCommand kCommands[] = {
     {"lean", sg::cli::add_lean_command},         {"new-sheet", sg::cli::add_new_sheet_command},
 };
 
+std::vector<std::string> command_names() {
+  std::vector<std::string> names;
+  for (const NamedCommand& named : kCommands) names.emplace_back(named.name);
+  return names;
+}
+
+// The long options of `command`, with their dashes.
+std::vector<std::string> long_options(const CLI::App& command) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  }
+  return names;
+}
+
+// CLI11's own message ("The following argument was not expected: --jbos")
+// with the command it is about, the option meant where one is near, and
+// where to look: the student should not have to guess which word is wrong.
+void report_parse_error(const CLI::ParseError& error, const CLI::App* command, int argc,
+                        char** argv) {
+  const std::string who = command ? "shadergrade " + command->get_name() : "shadergrade";
+  std::cerr << "error: " << who << ": " << error.what() << "\n";
+  // (Its name is the command's when a command raised it: the code says what.)
+  if (command && error.get_exit_code() == static_cast<int>(CLI::ExitCodes::ExtrasError)) {
+    const std::vector<std::string> options = long_options(*command);
+    for (int i = 2; i < argc; ++i) {
+      const std::string_view arg = argv[i];
+      if (!arg.starts_with("--")) continue;
+      const std::string name(arg.substr(0, arg.find('=')));
+      if (std::find(options.begin(), options.end(), name) != options.end()) continue;
+      if (const std::string guess = sg::closest_name(name, options); !guess.empty())
+        std::cerr << "'" << name << "': did you mean '" << guess << "'?\n";
+    }
+  }
+  std::cerr << "Run '" << who << " --help' for " << (command ? "its options" : "the commands")
+            << ".\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,7 +81,8 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{
       "shadergrade: grades GLSL exercises by rendering them headlessly and comparing "
-      "each render with the reference"};
+      "each render with the reference",
+      "shadergrade"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("shadergrade ") + SHADERGRADE_VERSION);
 
@@ -54,13 +94,18 @@ int main(int argc, char** argv) {
   for (const NamedCommand& named : kCommands) {
     if (named.name == first) commands.push_back(named.add(app));
   }
-  if (commands.empty() && !first.empty() && first.front() != '-') {
+  const bool asks_for_help_or_version = first == "--help" || first == "-h" || first == "--version";
+  if (commands.empty() && !first.empty() && !asks_for_help_or_version) {
     // Not a command: CLI11 would only say that one is required.
-    std::vector<std::string> names;
-    for (const NamedCommand& named : kCommands) names.emplace_back(named.name);
-    std::cerr << "error: '" << first << "' is not a shadergrade command";
-    if (const std::string guess = sg::closest_name(first, names); !guess.empty())
-      std::cerr << "; did you mean '" << guess << "'?";
+    const std::vector<std::string> names = command_names();
+    if (first.front() == '-') {
+      std::cerr << "error: shadergrade: unknown option '" << first
+                << "'; a command comes first, its options after it";
+    } else {
+      std::cerr << "error: '" << first << "' is not a shadergrade command";
+      if (const std::string guess = sg::closest_name(first, names); !guess.empty())
+        std::cerr << "; did you mean '" << guess << "'?";
+    }
     std::cerr << "\nThe commands: " << sg::join_names(names) << " ('shadergrade --help').\n";
     return sg::cli::kExitSetup;
   }
@@ -75,8 +120,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : sg::cli::kExitSetup;
+    // --help and --version arrive here too, as errors that exit with 0.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    report_parse_error(e, commands.size() == 1 ? commands.front().app : nullptr, argc, argv);
+    return sg::cli::kExitSetup;
   }
   for (const auto& command : commands) {
     if (command.app->parsed()) return command.run();
