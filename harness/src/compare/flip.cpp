@@ -314,10 +314,10 @@ F hyab(F l0, F a0, F b0, F l1, F a1, F b1) {
 }
 
 // A 16-bit PNG (the baked references) holds multiples of 1/65535, which the
-// 8-bit table misses; decoding them through the polynomials per pixel made a
-// compare against a 16-bit reference a third slower. This table holds the
-// polynomials' result for each of them, so the values are the same ones, and
-// is made (in a fraction of a millisecond) the first time such a value is met.
+// 8-bit table misses: through the polynomials, FLIP on such a pair took 23.5
+// ms on one thread against 16.8 ms on 8-bit levels (flip_bench). This table
+// holds the polynomials' result for each of them, so the values are the same
+// ones (18.7 ms), and is made the first time such a value is met.
 struct Srgb16Table {
   std::vector<float> input;   // k / 65535.0f, as read_image produces it
   std::vector<float> linear;  // srgb_to_linear_v(input[k])
