@@ -2,10 +2,12 @@
 // measures of how far reconstructed normals are from its true ones.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <thread>
 #include <vector>
 
+#include "shadergrade/parallel.hpp"
 #include "shadergrade/stereo.hpp"
 
 namespace sg {
@@ -100,12 +102,12 @@ bool hit(const SyntheticSurface& s, const SyntheticCamera& c, const CameraFrame&
 template <class Row>
 void for_rows(int height, Row row) {
   const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 16);
-  std::vector<std::thread> pool;
+  std::vector<std::function<void()>> interleaved;
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back([=] {
+    interleaved.emplace_back([=] {
       for (int y = t; y < height; y += threads) row(y);
     });
-  for (std::thread& t : pool) t.join();
+  run_in_parallel(interleaved, threads);
 }
 
 glm::vec3 decode(const float* p) { return glm::vec3(p[0] * 2 - 1, p[1] * 2 - 1, p[2] * 2 - 1); }

@@ -2,9 +2,11 @@
 // ambient occlusion and specular.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <thread>
 #include <vector>
 
+#include "shadergrade/parallel.hpp"
 #include "shadergrade/texture.hpp"
 
 namespace sg {
@@ -111,12 +113,11 @@ FloatMap ambient_occlusion(const FloatMap& height, float scale, const AmbientOcc
   };
   // Rows are independent; a 2048x2048 map is worth the cores.
   const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 16);
-  std::vector<std::thread> pool;
   const int band = (h + threads - 1) / threads;
-  for (int t = 1; t < threads && t * band < h; ++t)
-    pool.emplace_back(rows, t * band, std::min(h, (t + 1) * band));
-  rows(0, std::min(h, band));
-  for (std::thread& t : pool) t.join();
+  std::vector<std::function<void()>> bands;
+  for (int y0 = 0; y0 < h; y0 += band)
+    bands.emplace_back([&, y0] { rows(y0, std::min(h, y0 + band)); });
+  run_in_parallel(bands, threads);
   return out;
 }
 
